@@ -103,7 +103,8 @@ class FloorRenderer {
       : constant_({"bench_constant", render::compose_shader("harness/render/shaders/surface.vert"), "",
                    render::compose_shader("harness/bench/constant.frag")}) {}
 
-  Timing constant_floor(const suite::CaseSpec& spec, const models::Mesh& mesh, int repeat) {
+  // One frame of the constant-colour floor: the case's geometry and target, one colour.
+  std::function<void()> constant_frame(const suite::CaseSpec& spec, const models::Mesh& mesh) {
     const render::GpuMesh& gpu = upload(spec.model, mesh);
     render::RenderTarget& t = target(spec);
     const runner::CaseView view = runner::case_view(spec, mesh);
@@ -111,27 +112,24 @@ class FloorRenderer {
     frame.model = view.model;
     frame.camera = view.camera;
     frame.light_direction = view.light;
-    constant_.use();
-    constant_.set("u_color", glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
-    return time_frames(
-        [&] {
-          clear(t, spec);
-          render::draw_surface(constant_, gpu, frame);
-          const ImageF image = t.read_float();
-          check_errors("constant-colour floor frame");
-        },
-        repeat);
+    return [this, &gpu, &t, spec, frame] {
+      clear(t, spec);
+      constant_.use();
+      constant_.set("u_color", glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+      render::draw_surface(constant_, gpu, frame);
+      const ImageF image = t.read_float();
+      check_errors("constant-colour floor frame");
+    };
   }
 
-  Timing clear_floor(const suite::CaseSpec& spec, int repeat) {
+  // One clear-only frame: the case's target cleared and read back.
+  std::function<void()> clear_frame(const suite::CaseSpec& spec) {
     render::RenderTarget& t = target(spec);
-    return time_frames(
-        [&] {
-          clear(t, spec);
-          const ImageF image = t.read_float();
-          check_errors("clear-only floor frame");
-        },
-        repeat);
+    return [&t, spec] {
+      clear(t, spec);
+      const ImageF image = t.read_float();
+      check_errors("clear-only floor frame");
+    };
   }
 
  private:
@@ -150,9 +148,11 @@ class FloorRenderer {
   }
 
   render::RenderTarget& target(const suite::CaseSpec& spec) {
-    const render::TargetSpec want{spec.width, spec.height, spec.color_format, render::DepthFormat::d24, spec.samples};
+    // The target the case renders into, as its render plan allocates it.
+    const render::TargetSpec want = runner::plan_case(spec).target;
     const auto same = [&](const render::TargetSpec& a) {
-      return a.width == want.width && a.height == want.height && a.color == want.color && a.samples == want.samples;
+      return a.width == want.width && a.height == want.height && a.color == want.color && a.depth == want.depth &&
+             a.samples == want.samples;
     };
     if (!target_ || !same(target_->spec())) {
       target_.reset();
@@ -251,16 +251,25 @@ Timing summarize_times(std::vector<double> times_ms) {
 }
 
 Timing time_frames(const std::function<void()>& frame, int repeat) {
-  frame();  // warm-up: shader compiles, target allocation, first-use costs
-  std::vector<double> times;
-  times.reserve(std::size_t(std::max(repeat, 0)));
+  return time_frames_interleaved({frame}, repeat).front();
+}
+
+std::vector<Timing> time_frames_interleaved(const std::vector<std::function<void()>>& frames, int repeat) {
+  for (const auto& frame : frames) frame();  // warm-up: shader compiles, target allocation, first-use costs
+  std::vector<std::vector<double>> times(frames.size());
+  for (auto& t : times) t.reserve(std::size_t(std::max(repeat, 0)));
   for (int i = 0; i < repeat; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    frame();
-    const auto end = std::chrono::steady_clock::now();
-    times.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      const auto start = std::chrono::steady_clock::now();
+      frames[f]();
+      const auto end = std::chrono::steady_clock::now();
+      times[f].push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    }
   }
-  return summarize_times(std::move(times));
+  std::vector<Timing> out;
+  out.reserve(frames.size());
+  for (auto& t : times) out.push_back(summarize_times(std::move(t)));
+  return out;
 }
 
 std::vector<BenchRow> run_bench(const suite::Suite& suite, runner::GlCaseRenderer& renderer,
@@ -323,12 +332,16 @@ std::vector<BenchRow> run_bench(const suite::Suite& suite, runner::GlCaseRendere
         r.model = std::string(lighting::model_name(s.lighting));
         r.lines = runner::plan_case(s).lines();
         ImageF image;
-        const Timing frame = time_frames([&] { image = renderer.render(s); }, options.repeat);
-        r.median_ms = frame.median_ms;
-        r.min_ms = frame.min_ms;
-        const Timing constant = floors.constant_floor(s, renderer.mesh(s.model), options.repeat);
-        r.floor_constant_ms = constant.median_ms;
-        r.floor_clear_ms = floors.clear_floor(s, options.repeat).median_ms;
+        // Floors first: the constant frame's target is the one the clear frame reuses.
+        const std::function<void()> constant = floors.constant_frame(s, renderer.mesh(s.model));
+        const std::function<void()> clear = floors.clear_frame(s);
+        const std::vector<Timing> t = time_frames_interleaved(
+            {[&] { image = renderer.render(s); }, constant, clear}, options.repeat);
+        r.median_ms = t[0].median_ms;
+        r.min_ms = t[0].min_ms;
+        r.floor_constant_ms = t[1].median_ms;
+        r.floor_constant_min_ms = t[1].min_ms;
+        r.floor_clear_ms = t[2].median_ms;
         const Errors e = errors_against(image, truth_at(s.width, s.height));
         r.rms = e.rms;
         r.max_error = e.max_error;
@@ -341,10 +354,10 @@ std::vector<BenchRow> run_bench(const suite::Suite& suite, runner::GlCaseRendere
       row.value = config.value;
       if (options.console) {
         std::fprintf(options.console,
-                     "%-22s %-12s %-22s %8.3f ms (min %7.3f; constant %7.3f, clear %7.3f)  rms %.5f  max %.4f  "
-                     "FLIP %.5f\n",
+                     "%-22s %-12s %-22s %8.3f ms (min %7.3f; constant %7.3f, min %7.3f; clear %7.3f) "
+                     "x%.2f  rms %.5f  max %.4f  FLIP %.5f\n",
                      row.case_name.c_str(), row.knob.c_str(), row.value.c_str(), row.median_ms, row.min_ms,
-                     row.floor_constant_ms, row.floor_clear_ms, row.rms, row.max_error, row.flip_mean);
+                     row.floor_constant_ms, row.floor_constant_min_ms, row.floor_clear_ms, row.shading_cost(), row.rms, row.max_error, row.flip_mean);
         std::fflush(options.console);
       }
       rows.push_back(std::move(row));

@@ -71,8 +71,18 @@ struct Timing {
 Timing summarize_times(std::vector<double> times_ms);
 // Runs `frame` once to warm up, then `repeat` times, timing each with a steady clock.
 Timing time_frames(const std::function<void()>& frame, int repeat);
+// The same for several frames at once, interleaved: each warms up once, then
+// every round runs each frame in turn, so that drift in the machine's load or
+// clock over a measurement reaches all of them alike and their ratios (a
+// configuration against its floors) stay fair. One Timing a frame, in order.
+std::vector<Timing> time_frames_interleaved(const std::vector<std::function<void()>>& frames, int repeat);
 
 struct BenchRow {
+  // The frame's median over the constant-colour floor's: what the lighting
+  // model, and the line pass if any, cost on top of the same geometry and
+  // target. 0 when the floor was not measured.
+  double shading_cost() const { return floor_constant_ms > 0 ? median_ms / floor_constant_ms : 0.0; }
+
   std::string case_name, knob, value;
   int width = 0, height = 0, samples = 1;
   std::string format;       // rgba8 | rgba16f | rgba32f
@@ -81,7 +91,7 @@ struct BenchRow {
   std::string model;
   bool lines = false;
   double median_ms = 0, min_ms = 0;
-  double floor_constant_ms = 0, floor_clear_ms = 0;
+  double floor_constant_ms = 0, floor_constant_min_ms = 0, floor_clear_ms = 0;
   double rms = 0, max_error = 0, flip_mean = 0;
   // On the case's Pareto front of (median_ms, rms) / (median_ms, flip_mean).
   bool pareto_rms = false, pareto_flip = false;

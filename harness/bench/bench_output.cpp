@@ -60,7 +60,9 @@ std::vector<std::string> row_fields(const BenchRow& r) {
           number(r.median_ms),
           number(r.min_ms),
           number(r.floor_constant_ms),
+          number(r.floor_constant_min_ms),
           number(r.floor_clear_ms),
+          number(r.shading_cost()),
           number(r.rms),
           number(r.max_error),
           number(r.flip_mean),
@@ -234,7 +236,7 @@ const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns{
       "case",      "knob",     "value",          "width",          "height", "samples",  "format",
       "tessellation", "per_vertex", "model",      "lines",          "median_ms", "min_ms", "floor_constant_ms",
-      "floor_clear_ms", "rms", "max",            "flip_mean",      "pareto_rms", "pareto_flip"};
+      "floor_constant_min_ms", "floor_clear_ms", "shading_cost", "rms", "max",            "flip_mean",      "pareto_rms", "pareto_flip"};
   return columns;
 }
 
@@ -272,7 +274,9 @@ nlohmann::json to_json(const std::vector<BenchRow>& rows, const std::string& sui
                          {"median_ms", r.median_ms},
                          {"min_ms", r.min_ms},
                          {"floor_constant_ms", r.floor_constant_ms},
+                         {"floor_constant_min_ms", r.floor_constant_min_ms},
                          {"floor_clear_ms", r.floor_clear_ms},
+                         {"shading_cost", r.shading_cost()},
                          {"rms", r.rms},
                          {"max", r.max_error},
                          {"flip_mean", r.flip_mean},

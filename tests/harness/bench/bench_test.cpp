@@ -1,6 +1,7 @@
 // gooch bench (harness/bench): the Pareto front on hand-made points, the
 // sweep's knobs, the timing summary, and a tiny end-to-end run whose CSV,
 // JSON and plot are parsed back.
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -180,7 +181,12 @@ TEST_F(GlBench, TinyRunWritesWellFormedTablesAndPlot) {
   ASSERT_TRUE(std::getline(csv, line));
   EXPECT_EQ(split_csv_line(line), csv_columns());
   const std::set<std::string> numeric{"width", "height", "samples", "tessellation", "median_ms", "min_ms",
-                                      "floor_constant_ms", "floor_clear_ms", "rms", "max", "flip_mean"};
+                                      "floor_constant_ms", "floor_constant_min_ms", "floor_clear_ms",
+                                      "shading_cost", "rms", "max", "flip_mean"};
+  const auto column = [](const std::string& name) {
+    const auto& c = csv_columns();
+    return std::size_t(std::find(c.begin(), c.end(), name) - c.begin());
+  };
   std::size_t count = 0;
   bool any_front = false;
   while (std::getline(csv, line)) {
@@ -194,7 +200,10 @@ TEST_F(GlBench, TinyRunWritesWellFormedTablesAndPlot) {
       EXPECT_TRUE(std::isfinite(v) && v >= 0) << csv_columns()[i] << " = " << v;
     }
     EXPECT_EQ(f[0], "sphere-gooch");
-    any_front = any_front || f[18] == "true";
+    any_front = any_front || f.at(column("pareto_rms")) == "true";
+    // The shading cost is the frame's median over the constant floor's.
+    EXPECT_NEAR(std::stod(f.at(column("shading_cost"))),
+                std::stod(f.at(column("median_ms"))) / std::stod(f.at(column("floor_constant_ms"))), 1e-6);
     ++count;
   }
   EXPECT_EQ(count, rows.size());
@@ -210,6 +219,7 @@ TEST_F(GlBench, TinyRunWritesWellFormedTablesAndPlot) {
     EXPECT_GT(r.at("median_ms").get<double>(), 0.0);
     EXPECT_GE(r.at("median_ms").get<double>(), r.at("min_ms").get<double>());
     EXPECT_GT(r.at("floor_constant_ms").get<double>(), 0.0);
+    EXPECT_GE(r.at("floor_constant_ms").get<double>(), r.at("floor_constant_min_ms").get<double>());
     EXPECT_GT(r.at("floor_clear_ms").get<double>(), 0.0);
     EXPECT_GE(r.at("rms").get<double>(), 0.0);
     EXPECT_LE(r.at("rms").get<double>(), 1.0);
