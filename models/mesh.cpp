@@ -195,6 +195,32 @@ std::size_t weld_vertices(Mesh& mesh, const WeldOptions& options) {
   return removed;
 }
 
+bool interpolated_normals_can_vanish(const Mesh& mesh) {
+  // A weighted sum w0*n0 + w1*n1 + w2*n2 (w >= 0, sum 1) of unit normals all
+  // within a half-space {x : dot(c, x) >= m} has dot(c, sum) >= m, so its
+  // length is at least m; c is the normals' mean direction.
+  constexpr double kMargin = 1e-3;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    std::array<glm::dvec3, 3> n;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t i = mesh.indices[t + std::size_t(k)];
+      if (i >= mesh.normals.size()) return true;
+      const glm::dvec3 v(mesh.normals[i]);
+      const double len = glm::length(v);
+      if (!std::isfinite(len) || len < 1e-12) return true;
+      n[std::size_t(k)] = v / len;
+    }
+    const glm::dvec3 sum = n[0] + n[1] + n[2];
+    const double len = glm::length(sum);
+    if (!(len > 1e-12)) return true;
+    const glm::dvec3 c = sum / len;
+    for (const glm::dvec3& v : n) {
+      if (!(glm::dot(c, v) >= kMargin)) return true;
+    }
+  }
+  return false;
+}
+
 void compute_crease_normals(Mesh& mesh, double crease_angle_degrees, float weld_tolerance) {
   const std::vector<std::uint32_t> classes = position_classes(mesh.positions, weld_tolerance);
   const std::size_t faces = mesh.triangle_count();

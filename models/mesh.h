@@ -69,6 +69,17 @@ std::vector<std::uint32_t> position_classes(const std::vector<glm::vec3>& positi
 // normal, so a cube gets flat faces and a sphere stays smooth.
 void compute_crease_normals(Mesh& mesh, double crease_angle_degrees, float weld_tolerance = 1e-6f);
 
+// Whether a normal interpolated across some triangle can vanish: true where a
+// vertex normal is zero or non-finite, or where a triangle's three normals do
+// not all lie well inside one half-space (the cone they span contains zero
+// or nearly: opposed normals across a sliver). False guarantees that every
+// normal interpolated inside a triangle is at least 1e-3 times its shortest
+// corner normal long, and stays non-zero under any invertible normal matrix
+// (the half-space maps to a half-space), so the surface passes can leave out
+// their face-normal fallback (render plan: "normal fallback").
+// Linear in the triangle count.
+bool interpolated_normals_can_vanish(const Mesh& mesh);
+
 // Moves the bounding-box centre to the origin and scales uniformly so the
 // largest extent is 1; composes the inverse into source_transform. A mesh with
 // zero extent is an input error.

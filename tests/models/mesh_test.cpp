@@ -145,5 +145,38 @@ TEST(MeshCleanup, NormalisationGivesAUnitBoxAndKeepsTheOriginalScale) {
   EXPECT_THROW(normalize_to_unit_box(flat), Error);
 }
 
+// The face-normal fallback is left out only where no interpolated normal can vanish.
+TEST(InterpolatedNormals, SmoothAndCreasedProceduralModelsNeverVanish) {
+  for (const char* name : {"sphere", "uv_sphere", "torus", "cube", "cylinder", "part", "teapot"}) {
+    const Mesh m = make_procedural(name, {});
+    EXPECT_FALSE(interpolated_normals_can_vanish(m)) << name;
+  }
+}
+
+TEST(InterpolatedNormals, ZeroOrNonFiniteNormalsCanVanish) {
+  Mesh zero = triangle_mesh();
+  zero.normals[1] = {0, 0, 0};
+  EXPECT_TRUE(interpolated_normals_can_vanish(zero));
+  Mesh nan = triangle_mesh();
+  nan.normals[2].x = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_TRUE(interpolated_normals_can_vanish(nan));
+}
+
+TEST(InterpolatedNormals, OpposedNormalsAcrossATriangleCanVanish) {
+  // n0 = -n1: the midpoint of edge 0-1 interpolates to zero.
+  Mesh opposed = triangle_mesh();
+  opposed.normals = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}};
+  EXPECT_TRUE(interpolated_normals_can_vanish(opposed));
+  // Three normals 120 degrees apart in a plane: zero is their centroid.
+  Mesh fan = triangle_mesh();
+  fan.normals = {{1, 0, 0}, {-0.5f, 0.8660254f, 0}, {-0.5f, -0.8660254f, 0}};
+  EXPECT_TRUE(interpolated_normals_can_vanish(fan));
+  // 80 degrees apart, all within a half-space: never zero.
+  Mesh spread = triangle_mesh();
+  const float s = std::sin(0.698f), c = std::cos(0.698f);  // 40 degrees off the mean
+  spread.normals = {{s, 0, c}, {-s, 0, c}, {0, s, c}};
+  EXPECT_FALSE(interpolated_normals_can_vanish(spread));
+}
+
 }  // namespace
 }  // namespace gooch::models
