@@ -16,10 +16,16 @@
 
 namespace gooch::render {
 
+struct ModelProgramOptions {
+  bool per_vertex = false;   // Gouraud, even for a model that shades per pixel
+  bool srgb_output = false;  // encode with the sRGB transfer function
+  bool face_normal_fallback = true;  // as SurfaceVariant (surface_pass.h)
+};
+
 // The surface program of the model: per pixel (surface.vert/.frag), or per
 // vertex (surface_gouraud.vert/.frag) when per_vertex is set or the model
 // asks for it (model_needs().per_vertex).
-Program build_model_program(const lighting::AnyParams& params, bool per_vertex = false, bool srgb_output = false);
+Program build_model_program(const lighting::AnyParams& params, const ModelProgramOptions& options = {});
 
 // Uses `program` and sets every field as `<block>.<field>`, plus the stripe
 // table (metal_stripes[]) where the model needs one. Throws what the model's

@@ -24,6 +24,10 @@ namespace gooch::render {
 struct SurfaceVariant {
   std::string model_file;  // e.g. "lighting/lambert.glsl"
   bool srgb_output = false;
+  // Shade a vanishing interpolated normal with the face normal (see
+  // surface_normal.glsl). Leave it on unless the mesh is known not to need
+  // it: !models::interpolated_normals_can_vanish(mesh).
+  bool face_normal_fallback = true;
 };
 
 // Builds the program of a per-pixel surface variant.

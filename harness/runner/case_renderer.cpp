@@ -25,11 +25,12 @@ std::string RenderPlan::describe() const {
   return s.str();
 }
 
-RenderPlan plan_case(const suite::CaseSpec& spec) {
+RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
   RenderPlan p;
   p.model = std::string(lighting::model_name(spec.lighting));
   const lighting::ModelNeeds needs = lighting::model_needs(spec.lighting);
   p.per_vertex = spec.per_vertex || needs.per_vertex;
+  p.face_normal_fallback = normals_can_vanish;
   p.highlight_pass = needs.highlight_pass;
   p.stripe_table = needs.stripe_table;
   p.silhouettes = spec.edges.silhouettes && spec.edges.silhouette_width > 0.0;
@@ -40,7 +41,8 @@ RenderPlan plan_case(const suite::CaseSpec& spec) {
   p.target = {spec.width, spec.height, spec.color_format, render::DepthFormat::d24, spec.samples};
   p.passes.push_back("clear to the background colour");
   p.passes.push_back(std::string("surface: ") + p.model + (p.per_vertex ? " per vertex (Gouraud)" : " per pixel") +
-                     (p.stripe_table ? ", stripe table bound" : ""));
+                     (p.stripe_table ? ", stripe table bound" : "") +
+                     (p.face_normal_fallback ? ", face-normal fallback" : ", no normal fallback (normals cannot vanish)"));
   if (p.highlight_pass) p.passes.push_back("highlights: second surface pass, blended");
   if (p.lines()) {
     std::string l = "lines:";
@@ -121,6 +123,7 @@ GlCaseRenderer::ModelEntry& GlCaseRenderer::model_entry(const suite::ModelSpec& 
   if (it == models_.end()) {
     ModelEntry e;
     e.mesh = load_case_mesh(model);
+    e.normals_can_vanish = models::interpolated_normals_can_vanish(e.mesh);
     ++counts_.meshes_loaded;
     it = models_.emplace(key, std::move(e)).first;
   }
@@ -128,6 +131,10 @@ GlCaseRenderer::ModelEntry& GlCaseRenderer::model_entry(const suite::ModelSpec& 
 }
 
 const models::Mesh& GlCaseRenderer::mesh(const suite::ModelSpec& model) { return model_entry(model).mesh; }
+
+RenderPlan GlCaseRenderer::plan(const suite::CaseSpec& spec) {
+  return plan_case(spec, model_entry(spec.model).normals_can_vanish);
+}
 
 const models::EdgeClassification& GlCaseRenderer::edges(const suite::ModelSpec& model, double crease_angle_degrees) {
   ModelEntry& e = model_entry(model);
@@ -143,10 +150,15 @@ const models::EdgeClassification& GlCaseRenderer::edges(const suite::ModelSpec& 
 }
 
 const render::Program& GlCaseRenderer::program(const suite::CaseSpec& spec, const RenderPlan& plan) {
-  const std::string key = plan.model + (plan.per_vertex ? "/vertex" : "/pixel") + (spec.srgb_output ? "/srgb" : "");
+  const std::string key = plan.model + (plan.per_vertex ? "/vertex" : "/pixel") + (spec.srgb_output ? "/srgb" : "") +
+                          (plan.face_normal_fallback ? "/face-fallback" : "");
   auto it = programs_.find(key);
   if (it == programs_.end()) {
-    it = programs_.emplace(key, render::build_model_program(spec.lighting, plan.per_vertex, spec.srgb_output)).first;
+    render::ModelProgramOptions options;
+    options.per_vertex = plan.per_vertex;
+    options.srgb_output = spec.srgb_output;
+    options.face_normal_fallback = plan.face_normal_fallback;
+    it = programs_.emplace(key, render::build_model_program(spec.lighting, options)).first;
     ++counts_.programs_built;
   }
   return it->second;
@@ -184,8 +196,8 @@ std::vector<glm::dvec2> GlCaseRenderer::sample_positions(int samples) {
 ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   context_.make_current();
   context_.take_debug_messages();
-  const RenderPlan plan = plan_case(spec);
   ModelEntry& entry = model_entry(spec.model);
+  const RenderPlan plan = plan_case(spec, entry.normals_can_vanish);
   if (!entry.gpu) {
     entry.gpu = std::make_unique<render::GpuMesh>(entry.mesh);
     ++counts_.meshes_uploaded;

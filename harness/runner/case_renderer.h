@@ -23,10 +23,12 @@
 
 namespace gooch::runner {
 
-// What one case needs, decided from the case alone before any GL call.
+// What one case needs, decided from the case (and its mesh's normals)
+// before any GL call.
 struct RenderPlan {
   std::string model;            // lighting model name
   bool per_vertex = false;      // Gouraud variant of the surface program
+  bool face_normal_fallback = true;  // only for meshes whose interpolated normals can vanish
   bool highlight_pass = false;  // second, blended surface pass (two_light)
   bool stripe_table = false;    // metal's stripe uniforms
   bool silhouettes = false, boundaries = false, creases = false;  // line classes drawn
@@ -39,7 +41,9 @@ struct RenderPlan {
   std::string describe() const;
 };
 
-RenderPlan plan_case(const suite::CaseSpec& spec);
+// `normals_can_vanish`: models::interpolated_normals_can_vanish of the
+// case's mesh; true (the fallback compiled in) where it is not known.
+RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish = true);
 
 // The camera and light a case is drawn with (shared with the ground truth).
 struct CaseView {
@@ -69,6 +73,9 @@ class GlCaseRenderer {
   // as offsets in [0,1)^2 with y down, the image's orientation.
   std::vector<glm::dvec2> sample_positions(int samples);
 
+  // The case's plan with its mesh known (loads the mesh).
+  RenderPlan plan(const suite::CaseSpec& spec);
+
   // Cached per model (key: ModelSpec::describe()).
   const models::Mesh& mesh(const suite::ModelSpec& model);
   const models::EdgeClassification& edges(const suite::ModelSpec& model, double crease_angle_degrees);
@@ -84,6 +91,7 @@ class GlCaseRenderer {
  private:
   struct ModelEntry {
     models::Mesh mesh;
+    bool normals_can_vanish = true;  // models::interpolated_normals_can_vanish, once
     std::unique_ptr<render::GpuMesh> gpu;
     std::map<double, models::EdgeClassification> edges;
   };

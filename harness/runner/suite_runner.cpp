@@ -233,7 +233,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
     result.name = spec->name;
     result.tolerance = options.against_truth ? spec->truth_tolerance : spec->tolerance;
     result.parameters = spec->describe();
-    if (options.explain) std::fprintf(options.console, "%s:\n%s", spec->name.c_str(), plan_case(*spec).describe().c_str());
+    if (options.explain) std::fprintf(options.console, "%s:\n%s", spec->name.c_str(), renderer.plan(*spec).describe().c_str());
     console.start(result.id());
     if (incremental) {
       try {

@@ -97,7 +97,7 @@ class Renderer {
     if (!p) {
       p = std::make_unique<render::Program>(
           s.normal_probe ? render::build_surface_program({"harness/render/shaders/normal_probe.glsl", false})
-                         : render::build_model_program(s.params, s.per_vertex));
+                         : render::build_model_program(s.params, {.per_vertex = s.per_vertex}));
     }
     return *p;
   }

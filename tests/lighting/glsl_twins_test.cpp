@@ -18,6 +18,7 @@
 #include "harness/render/render_target.h"
 #include "harness/render/surface_pass.h"
 #include "lighting/models.h"
+#include "models/mesh.h"
 #include "models/procedural.h"
 #include "tests/lighting/shading_cases.h"
 #include "tests/support/gl_test.h"
@@ -213,7 +214,7 @@ TEST_F(GlLightingTwins, PerVertexPassGivesTheCpuValueOnConstantNormalQuads) {
   frame.camera.projection = glm::ortho(-0.9, 0.9, -0.9, 0.9, 0.1, 10.0);
   const Vec3 light = glm::normalize(Vec3(0.6, 0.7, 0.2));
   for (const TwinCase& c : twin_cases()) {
-    const Program program = build_model_program(c.params, true);
+    const Program program = build_model_program(c.params, {.per_vertex = true});
     WorstError worst;
     for (const Vec3& n : lighting::testing::sphere_directions(12)) {
       quad.normals.assign(4, glm::vec3(n));
@@ -269,6 +270,50 @@ TEST_F(GlLightingTwins, TwoLightPerVertexErrorIsMeasurableAndWithinTheTessellati
   std::printf("[two_light] per-vertex vs per-pixel worst %.3g (bound %.3g)\n", worst, bound);
   EXPECT_GT(worst, 1e-4);
   EXPECT_LE(worst, bound + 1e-5);
+}
+
+// The face-normal fallback is compiled in only for meshes whose normals can
+// vanish; where they cannot, leaving it out must change no pixel, in either
+// projection. Per pixel the images are bit-identical; per vertex the variant
+// without it skips dividing by the interpolated weight, which is 1 at every
+// vertex but not always exactly 1 between them (perspective-correct
+// interpolation rounds), so values may move by float rounding.
+TEST_F(GlLightingTwins, LeavingOutTheFaceNormalFallbackChangesNoPixelWhereNormalsCannotVanish) {
+  SphereScene scene;
+  ASSERT_FALSE(models::interpolated_normals_can_vanish(scene.mesh));
+  const GpuMesh gpu(scene.mesh);
+  lighting::TwoLightParams two;
+  two.per_vertex = true;
+  const std::vector<AnyParams> models{lighting::GoochParams{}, lighting::PhongParams{}, AnyParams(two)};
+  for (bool orthographic : {true, false}) {
+    CameraSpec spec;
+    spec.orthographic = orthographic;
+    scene.frame.camera = fit_camera(scene.mesh.bounds(), spec, 1.0);
+    scene.frame.light_direction = paper_light_direction(scene.frame.camera);
+    for (const AnyParams& params : models) {
+      const std::string label = std::string(lighting::model_name(params)) + (orthographic ? ", orthographic" : ", perspective");
+      const ImageF with = render(scene, gpu, build_model_program(params, {.face_normal_fallback = true}), &params,
+                                 ColorFormat::rgba32f);
+      const ImageF without = render(scene, gpu, build_model_program(params, {.face_normal_fallback = false}), &params,
+                                    ColorFormat::rgba32f);
+      ASSERT_EQ(with.pixels.size(), without.pixels.size());
+      std::size_t differ = 0, covered = 0;
+      double worst = 0.0;
+      for (std::size_t i = 0; i < with.pixels.size(); ++i) {
+        differ += with.pixels[i] != without.pixels[i];
+        worst = std::max(worst, std::abs(double(with.pixels[i]) - double(without.pixels[i])));
+      }
+      for (int y = 0; y < scene.size; ++y) {
+        for (int x = 0; x < scene.size; ++x) covered += with.at(x, y, 3) == 1.0f;
+      }
+      EXPECT_GT(covered, std::size_t(scene.size * scene.size / 8)) << label;  // the sphere is there
+      if (lighting::model_needs(params).per_vertex) {
+        EXPECT_LE(worst, 1e-6) << label << ": " << differ << " values differ";
+      } else {
+        EXPECT_EQ(differ, 0u) << label << ": worst " << worst;
+      }
+    }
+  }
 }
 
 }  // namespace

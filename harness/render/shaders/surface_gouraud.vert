@@ -24,6 +24,7 @@ uniform bool u_orthographic;
 out vec3 v_weighted_color;
 out float v_weight;
 out vec3 v_position;
+out vec3 v_towards_eye;  // as surface.vert
 
 void main() {
   vec4 relative = u_model * vec4(position, 1.0);
@@ -31,7 +32,8 @@ void main() {
   float len2 = dot(m, m);
   v_weight = (len2 > 1e-30 && !isinf(len2) && !isnan(len2)) ? 1.0 : 0.0;
   vec3 n = safe_normalize(m, vec3(0.0, 0.0, 1.0));
-  vec3 v = u_orthographic ? -u_gaze : safe_normalize(-relative.xyz, -u_gaze);
+  v_towards_eye = u_orthographic ? -u_gaze : -relative.xyz;
+  vec3 v = safe_normalize(v_towards_eye, vec3(0.0, 0.0, 1.0));  // as surface_view (surface_normal.glsl)
   v_weighted_color = v_weight * shade(n, u_light_direction, v);
   v_position = relative.xyz;
   gl_Position = u_view_projection * relative;

@@ -36,6 +36,16 @@ TEST(RenderPlan, OnlyThePassesACaseNeeds) {
   EXPECT_TRUE(two.highlight_pass);  // highlights come from the second, blended pass
 }
 
+TEST(RenderPlan, FaceNormalFallbackOnlyWhereNormalsCanVanish) {
+  const suite::CaseSpec c = make_case("gooch", false, 1);
+  const RenderPlan unknown = plan_case(c);  // mesh not consulted: the safe variant
+  EXPECT_TRUE(unknown.face_normal_fallback);
+  EXPECT_NE(unknown.describe().find("face-normal fallback"), std::string::npos) << unknown.describe();
+  const RenderPlan sound = plan_case(c, false);
+  EXPECT_FALSE(sound.face_normal_fallback);
+  EXPECT_NE(sound.describe().find("no normal fallback"), std::string::npos) << sound.describe();
+}
+
 class GlCaseRendererTest : public testing::GlTest {};
 
 TEST_F(GlCaseRendererTest, ObjectCountsFollowThePlan) {
@@ -47,6 +57,9 @@ TEST_F(GlCaseRendererTest, ObjectCountsFollowThePlan) {
   EXPECT_EQ(renderer.counts().stripe_tables_bound, 0);
   EXPECT_EQ(renderer.counts().multisample_targets_made, 0);
   EXPECT_EQ(renderer.counts().targets_made, 1);
+
+  // The cube's creased normals cannot vanish: the renderer's plan knows it from the mesh.
+  EXPECT_FALSE(renderer.plan(make_case("lambert", false, 1)).face_normal_fallback);
 
   renderer.render(make_case("lambert", false, 1));  // same spec: everything reused
   EXPECT_EQ(renderer.counts().meshes_loaded, 1);
