@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "harness/core/error.h"
 #include "harness/render/shader_source.h"
 
@@ -21,11 +23,16 @@ TEST(ShaderSource, ComposeResolvesIncludesAliasesAndDefines) {
 }
 
 TEST(ShaderSource, MissingIncludeNamesFileAndLine) {
+  // The line of the MODEL include, counted in the embedded source itself.
+  const std::string_view source = embedded_shader("harness/render/shaders/surface.frag");
+  const std::size_t at = source.find("#include \"MODEL\"");
+  ASSERT_NE(at, std::string_view::npos);
+  const std::string line = std::to_string(1 + std::count(source.begin(), source.begin() + std::ptrdiff_t(at), '\n'));
   try {
     compose_shader("harness/render/shaders/surface.frag", {}, {{"MODEL", "lighting/missing.glsl"}});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("surface.frag:5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("surface.frag:" + line + ":"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("lighting/missing.glsl"), std::string::npos) << e.what();
   }
 }
