@@ -36,13 +36,10 @@ GLuint upload_texture(const std::vector<glm::vec3>& values, int width, int heigh
 }  // namespace
 
 Program build_model_program(const lighting::AnyParams& params, const ModelProgramOptions& options) {
-  std::vector<std::string> defines;
-  if (options.srgb_output) defines.emplace_back("SRGB_OUTPUT");
-  if (options.face_normal_fallback) defines.emplace_back("FACE_NORMAL_FALLBACK");
   const lighting::ModelInfo& info = lighting::model_info(params);
-  if (!options.per_vertex && !lighting::model_needs(params).per_vertex) {
-    return build_surface_program({std::string(info.glsl_file), options.srgb_output, options.face_normal_fallback});
-  }
+  const SurfaceVariant variant{std::string(info.glsl_file), options.srgb_output, options.face_normal_fallback};
+  if (!options.per_vertex && !lighting::model_needs(params).per_vertex) return build_surface_program(variant);
+  const std::vector<std::string> defines = surface_defines(variant);
   const auto aliases = model_alias(params);
   return Program({"surface_gouraud[" + std::string(info.glsl_file) + "]",
                   compose_shader("harness/render/shaders/surface_gouraud.vert", defines, aliases), "",

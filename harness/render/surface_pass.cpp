@@ -31,10 +31,15 @@ PFNGLCLIPCONTROLPROC clip_control_function() {
 
 }  // namespace
 
-Program build_surface_program(const SurfaceVariant& variant) {
+std::vector<std::string> surface_defines(const SurfaceVariant& variant) {
   std::vector<std::string> defines;
   if (variant.srgb_output) defines.emplace_back("SRGB_OUTPUT");
   if (variant.face_normal_fallback) defines.emplace_back("FACE_NORMAL_FALLBACK");
+  return defines;
+}
+
+Program build_surface_program(const SurfaceVariant& variant) {
+  const std::vector<std::string> defines = surface_defines(variant);
   const std::map<std::string, std::string> aliases{{"MODEL", variant.model_file}};
   return Program({"surface[" + variant.model_file + "]", compose_shader("harness/render/shaders/surface.vert"), "",
                   compose_shader("harness/render/shaders/surface.frag", defines, aliases)});

@@ -14,6 +14,7 @@
 
 #include <glm/glm.hpp>
 #include <string>
+#include <vector>
 
 #include "harness/render/camera.h"
 #include "harness/render/gpu_mesh.h"
@@ -29,6 +30,11 @@ struct SurfaceVariant {
   // it: !models::interpolated_normals_can_vanish(mesh).
   bool face_normal_fallback = true;
 };
+
+// The preprocessor defines the variant's options set in its shaders
+// (SRGB_OUTPUT, FACE_NORMAL_FALLBACK); the Gouraud programs
+// (lighting_binding.h) take the same.
+std::vector<std::string> surface_defines(const SurfaceVariant& variant);
 
 // Builds the program of a per-pixel surface variant.
 Program build_surface_program(const SurfaceVariant& variant);
