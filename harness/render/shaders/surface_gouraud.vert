@@ -6,6 +6,7 @@
 // draw_surface() drives both.
 #include "lighting/vectors.glsl"
 #include "MODEL"
+#include "harness/render/shaders/surface_view.glsl"
 
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
@@ -30,10 +31,10 @@ void main() {
   vec4 relative = u_model * vec4(position, 1.0);
   vec3 m = u_normal_matrix * normal;
   float len2 = dot(m, m);
-  v_weight = (len2 > 1e-30 && !isinf(len2) && !isnan(len2)) ? 1.0 : 0.0;
+  v_weight = usable_length2(len2) ? 1.0 : 0.0;
   vec3 n = safe_normalize(m, vec3(0.0, 0.0, 1.0));
   v_towards_eye = u_orthographic ? -u_gaze : -relative.xyz;
-  vec3 v = safe_normalize(v_towards_eye, vec3(0.0, 0.0, 1.0));  // as surface_view (surface_normal.glsl)
+  vec3 v = surface_view(v_towards_eye);
   v_weighted_color = v_weight * shade(n, u_light_direction, v);
   v_position = relative.xyz;
   gl_Position = u_view_projection * relative;
