@@ -59,13 +59,7 @@ class Renderer {
     } else {
       render::draw_model(program, gpu, frame, s.params);
     }
-    ImageF image = target.read_float();
-    // Back to the GL defaults the other passes assume.
-    render::apply_depth_convention(false);
-    glClearDepth(1.0);
-    glDepthFunc(GL_LESS);
-    check_errors("stress render");
-    return image;
+    return read_and_restore(target);
   }
 
   // Draws several meshes, in order, into one target (the depth cases).
@@ -81,6 +75,12 @@ class Renderer {
       const render::GpuMesh gpu(*s.mesh);
       render::draw_model(program(s), gpu, render::SurfaceFrame{s.model, s.camera, s.light}, s.params);
     }
+    return read_and_restore(target);
+  }
+
+ private:
+  // Reads the target back, then returns to the GL defaults the other passes assume.
+  static ImageF read_and_restore(const render::RenderTarget& target) {
     ImageF image = target.read_float();
     render::apply_depth_convention(false);
     glClearDepth(1.0);
@@ -89,7 +89,6 @@ class Renderer {
     return image;
   }
 
- private:
   const render::Program& program(const Scene& s) {
     const std::string key = s.normal_probe ? "normal_probe"
                                            : std::string(lighting::model_name(s.params)) + (s.per_vertex ? "/v" : "/p");
