@@ -357,7 +357,8 @@ std::vector<BenchRow> run_bench(const suite::Suite& suite, runner::GlCaseRendere
                      "%-22s %-12s %-22s %8.3f ms (min %7.3f; constant %7.3f, min %7.3f; clear %7.3f) "
                      "x%.2f  rms %.5f  max %.4f  FLIP %.5f\n",
                      row.case_name.c_str(), row.knob.c_str(), row.value.c_str(), row.median_ms, row.min_ms,
-                     row.floor_constant_ms, row.floor_constant_min_ms, row.floor_clear_ms, row.shading_cost(), row.rms, row.max_error, row.flip_mean);
+                     row.floor_constant_ms, row.floor_constant_min_ms, row.floor_clear_ms, row.shading_cost(), row.rms,
+                     row.max_error, row.flip_mean);
         std::fflush(options.console);
       }
       rows.push_back(std::move(row));

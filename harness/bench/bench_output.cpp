@@ -234,9 +234,9 @@ void mark_pareto_fronts(std::vector<BenchRow>& rows) {
 
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns{
-      "case",      "knob",     "value",          "width",          "height", "samples",  "format",
-      "tessellation", "per_vertex", "model",      "lines",          "median_ms", "min_ms", "floor_constant_ms",
-      "floor_constant_min_ms", "floor_clear_ms", "shading_cost", "rms", "max",            "flip_mean",      "pareto_rms", "pareto_flip"};
+      "case",      "knob",         "value",      "width",      "height", "samples", "format", "tessellation",
+      "per_vertex", "model",       "lines",      "median_ms",  "min_ms", "floor_constant_ms", "floor_constant_min_ms",
+      "floor_clear_ms", "shading_cost", "rms",   "max",        "flip_mean", "pareto_rms", "pareto_flip"};
   return columns;
 }
 

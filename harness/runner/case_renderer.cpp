@@ -42,7 +42,8 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
   p.passes.push_back("clear to the background colour");
   p.passes.push_back(std::string("surface: ") + p.model + (p.per_vertex ? " per vertex (Gouraud)" : " per pixel") +
                      (p.stripe_table ? ", stripe table bound" : "") +
-                     (p.face_normal_fallback ? ", face-normal fallback" : ", no normal fallback (normals cannot vanish)"));
+                     (p.face_normal_fallback ? ", face-normal fallback"
+                                             : ", no normal fallback (normals cannot vanish)"));
   if (p.highlight_pass) p.passes.push_back("highlights: second surface pass, blended");
   if (p.lines()) {
     std::string l = "lines:";

@@ -291,7 +291,8 @@ TEST_F(GlLightingTwins, LeavingOutTheFaceNormalFallbackChangesNoPixelWhereNormal
     scene.frame.camera = fit_camera(scene.mesh.bounds(), spec, 1.0);
     scene.frame.light_direction = paper_light_direction(scene.frame.camera);
     for (const AnyParams& params : models) {
-      const std::string label = std::string(lighting::model_name(params)) + (orthographic ? ", orthographic" : ", perspective");
+      const std::string label =
+          std::string(lighting::model_name(params)) + (orthographic ? ", orthographic" : ", perspective");
       const ImageF with = render(scene, gpu, build_model_program(params, {.face_normal_fallback = true}), &params,
                                  ColorFormat::rgba32f);
       const ImageF without = render(scene, gpu, build_model_program(params, {.face_normal_fallback = false}), &params,
