@@ -70,7 +70,7 @@ Run add_figures_command(CLI::App& app) {
         rows.push_back(std::move(cells));
       }
       const std::string file = f.name + ".png";
-      write_image((out / file).string(), runner::compose_sheet(f.title, rows));
+      write_image((out / file).string(), runner::compose_sheet(f.title, f.caption, rows));
       std::printf("wrote %s\n", (out / file).string().c_str());
       html += "<h2>" + report::escape_html(f.title) + "</h2>\n<p>" + report::escape_html(f.caption) +
               "</p>\n<img src=\"" + report::escape_html(file) + "\" alt=\"" + report::escape_html(f.title) +

@@ -16,6 +16,12 @@
 
 namespace gooch {
 
+// Where the pixels of a drawn text lie, relative to its origin (ImageBufAlgo::text_size).
+struct TextBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
+  int width() const { return x1 - x0; }
+};
+
 // The module's entry points; gooch::Error thrown inside propagates as usual.
 struct ImageBackend {
   void (*write_float)(const std::string& path, const ImageF& image, const WriteOptions& options);
@@ -25,6 +31,10 @@ struct ImageBackend {
   // Draws `text` into `image` (RGBA float) with its baseline at (x, y).
   void (*draw_text)(ImageF& image, int x, int y, const std::string& text, int font_px, const std::string& font_file,
                     const float color[4]);
+  // The ink box of `text` drawn with its baseline's left end at (0, 0), in
+  // pixels (y down: y0 < 0 above the baseline). Throws gooch::Error naming
+  // the font when it cannot be measured.
+  TextBox (*measure_text)(const std::string& text, int font_px, const std::string& font_file);
 };
 
 // Loads the module once (thread-safe); throws gooch::Error(ExitCode::internal)

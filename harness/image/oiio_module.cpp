@@ -153,12 +153,20 @@ void module_draw_text(ImageF& image, int x, int y, const std::string& text, int 
   }
 }
 
+TextBox module_measure_text(const std::string& text, int font_px, const std::string& font_file) {
+  if (text.empty()) return {};
+  const OIIO::ROI box = OIIO::ImageBufAlgo::text_size(text, font_px, font_file);
+  if (!box.defined()) throw Error(ExitCode::internal, "text_size(\"" + text + "\") with " + font_file + ": " + OIIO::geterror());
+  return {box.xbegin, box.ybegin, box.xend, box.yend};
+}
+
 }  // namespace
 
 }  // namespace gooch
 
 extern "C" __attribute__((visibility("default"))) const gooch::ImageBackend* gooch_image_backend_v1() {
   static const gooch::ImageBackend backend{&gooch::module_write_float, &gooch::module_write_8bit, &gooch::module_read,
-                                           &gooch::module_read_metadata, &gooch::module_draw_text};
+                                           &gooch::module_read_metadata, &gooch::module_draw_text,
+                                           &gooch::module_measure_text};
   return &backend;
 }
