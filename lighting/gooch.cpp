@@ -4,6 +4,19 @@
 
 namespace gooch::lighting {
 
+namespace {
+constexpr CoolWarmPreset kPresets[] = {kCoolWarmDefault, kCoolWarmQt3d};
+}  // namespace
+
+std::span<const CoolWarmPreset> cool_warm_presets() { return kPresets; }
+
+const CoolWarmPreset* find_cool_warm_preset(std::string_view name) {
+  for (const CoolWarmPreset& p : kPresets) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
 Color gooch_cool(const GoochParams& p) { return clamp_display(Color(0.0, 0.0, p.b) + p.alpha * p.kd); }
 Color gooch_warm(const GoochParams& p) { return clamp_display(Color(p.y, p.y, 0.0) + p.beta * p.kd); }
 

@@ -12,21 +12,49 @@
 // keeps the blend a display value, at the price of flattening hue at the
 // clamped end.
 
+#include <span>
+#include <string_view>
+
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
 
+// The four numbers that fix eq. 3's ends apart from kd, with a name a suite
+// can give (`lighting = { model = "gooch", preset = "qt3d" }`) and where they
+// come from. SIG98 does not print the values behind Fig. 7.
+struct CoolWarmPreset {
+  std::string_view name;
+  double b, y, alpha, beta;
+  std::string_view source;
+};
+
+// The defaults of every cool-to-warm model here (gooch, two_light, metal's
+// shift): the "typical values" k_cool = (0,0,0.4) + 0.2 kd and
+// k_warm = (0.4,0.4,0) + 0.6 kd of McReynolds and Blythe, "Advanced Graphics
+// Programming Techniques Using OpenGL", SIGGRAPH 99 course notes, the Gooch
+// shading section, written with the paper's authors' method in hand.
+inline constexpr CoolWarmPreset kCoolWarmDefault{
+    "mcreynolds-blythe", 0.4, 0.4, 0.2, 0.6,
+    "McReynolds and Blythe, SIGGRAPH 99 course notes \"Advanced Graphics Programming Techniques Using OpenGL\", "
+    "Gooch shading section"};
+// Qt3D's QGoochMaterial defaults, gooch's defaults before issue 16.
+inline constexpr CoolWarmPreset kCoolWarmQt3d{"qt3d", 0.4, 0.4, 0.25, 0.5, "Qt3D QGoochMaterial defaults"};
+
+// Every named preset, the default first.
+std::span<const CoolWarmPreset> cool_warm_presets();
+// The preset of that name, or nullptr.
+const CoolWarmPreset* find_cool_warm_preset(std::string_view name);
+
 struct GoochParams {
-  // Defaults: b = y = 0.4, alpha = 0.25, beta = 0.5 are Qt3D's
-  // QGoochMaterial defaults (SIG98's Fig. 7 values are not confirmed in any
-  // source); ks = 1, exponent 30 our choice (SIG98 gives no exponent).
+  // Defaults: b, y, alpha, beta from kCoolWarmDefault (McReynolds and
+  // Blythe, above); ks = 1, exponent 30 our choice (SIG98 gives no exponent).
   // Ranges: kd in [0,1]^3, b, y, alpha, beta, ks in [0,1], exponent in
   // [0, 1e4]; ks = 0 turns highlights off.
   Color kd{0.75, 0.75, 0.75};
-  double b = 0.4;
-  double y = 0.4;
-  double alpha = 0.25;
-  double beta = 0.5;
+  double b = kCoolWarmDefault.b;
+  double y = kCoolWarmDefault.y;
+  double alpha = kCoolWarmDefault.alpha;
+  double beta = kCoolWarmDefault.beta;
   double ks = 1.0;
   double exponent = 30.0;
 

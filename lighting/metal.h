@@ -36,6 +36,7 @@
 
 #include <vector>
 
+#include "lighting/gooch.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
@@ -51,7 +52,7 @@ struct MetalParams {
   // Defaults: twenty stripes in [0, 0.5] (SIG98), ITI's b = -0.1, a = 1.4,
   // ks = 0.3 and exponent 40 (ITI: "about 0.3", "30-50"); seed 1998, a
   // y-up milling axis, white tint and no cool-to-warm shift are our choice;
-  // the shift's b, y, alpha, beta are lighting/gooch.h's defaults.
+  // the shift's b, y, alpha, beta are lighting/gooch.h's defaults (kCoolWarmDefault).
   // Ranges: stripe_count in [1, 64]; 0 <= stripe_min <= stripe_max <= 1;
   // kd in [0,1]^3; cool_warm_shift, b, y, alpha, beta, ks in [0,1];
   // exponent in [0, 1e4]; axis nonzero (a zero axis means y).
@@ -66,10 +67,10 @@ struct MetalParams {
   double iti_scale = 1.4;
   Color kd{1.0, 1.0, 1.0};
   double cool_warm_shift = 0.0;
-  double b = 0.4;
-  double y = 0.4;
-  double alpha = 0.25;
-  double beta = 0.5;
+  double b = kCoolWarmDefault.b;
+  double y = kCoolWarmDefault.y;
+  double alpha = kCoolWarmDefault.alpha;
+  double beta = kCoolWarmDefault.beta;
   double ks = 0.3;
   double exponent = 40.0;
 

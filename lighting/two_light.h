@@ -21,10 +21,10 @@ struct TwoLightParams {
   // ranges. per_vertex: evaluate at the vertices (Gouraud), as the fixed
   // function pipeline the paper targeted did.
   Color kd{0.75, 0.75, 0.75};
-  double b = 0.4;
-  double y = 0.4;
-  double alpha = 0.25;
-  double beta = 0.5;
+  double b = kCoolWarmDefault.b;
+  double y = kCoolWarmDefault.y;
+  double alpha = kCoolWarmDefault.alpha;
+  double beta = kCoolWarmDefault.beta;
   double ks = 1.0;
   double exponent = 30.0;
   bool per_vertex = false;

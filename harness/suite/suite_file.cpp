@@ -212,6 +212,32 @@ void read_model(Reader& r, CaseSpec& c, const fs::path& dir) {
   m.finish();
 }
 
+// `preset = NAME` (lighting/gooch.h's cool_warm_presets) sets b, y, alpha
+// and beta of a cool-to-warm model before the table's own fields, so keys
+// beside it override it whatever their order in the file.
+void read_cool_warm_preset(Reader& l, const toml::table& t, lighting::AnyParams& params) {
+  std::vector<std::string> names;
+  for (const lighting::CoolWarmPreset& p : lighting::cool_warm_presets()) names.emplace_back(p.name);
+  const auto name = l.string("preset", names);
+  if (!name) return;
+  const lighting::CoolWarmPreset& preset = *lighting::find_cool_warm_preset(*name);
+  int set = 0;
+  lighting::visit_fields(params, [&](const char* field, auto& value) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, double>) {
+      const std::string f = field;
+      if (f == "b") value = preset.b, ++set;
+      if (f == "y") value = preset.y, ++set;
+      if (f == "alpha") value = preset.alpha, ++set;
+      if (f == "beta") value = preset.beta, ++set;
+    }
+  });
+  if (set != 4) {
+    l.fail(t.get("preset"), "preset",
+           "model '" + std::string(lighting::model_name(params)) +
+               "' has no cool-to-warm ends (b, y, alpha, beta); presets apply to gooch, two_light and metal");
+  }
+}
+
 void read_lighting(Reader& r, CaseSpec& c) {
   const toml::table* t = r.table("lighting");
   if (!t) return;
@@ -230,6 +256,7 @@ void read_lighting(Reader& r, CaseSpec& c) {
   }
   if (auto b = l.boolean("per_vertex")) c.per_vertex = *b;
   if (auto b = l.boolean("srgb_output")) c.srgb_output = *b;
+  read_cool_warm_preset(l, *t, c.lighting);
   std::visit(
       [&](auto& params) {
         params.visit([&](const char* field, auto& value) {

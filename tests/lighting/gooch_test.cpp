@@ -6,6 +6,8 @@
 
 #include <random>
 
+#include "lighting/metal.h"
+#include "lighting/two_light.h"
 #include "tests/lighting/shading_cases.h"
 
 namespace gooch::lighting {
@@ -23,6 +25,26 @@ TEST(Gooch, ExactlyWarmAtLDotNOneAndCoolAtMinusOne) {
   EXPECT_TRUE(color_near(gooch(kParams, kLit, kLight, kSideView), warm, 0.0));
   EXPECT_TRUE(color_near(gooch(kParams, kUnlit, kLight, kSideView), cool, 0.0));
   EXPECT_TRUE(color_near(gooch(kParams, kTerminator, kLight, kSideView), 0.5 * (cool + warm), 1e-15));
+}
+
+TEST(Gooch, DefaultsAreTheCourseNotesTypicalValues) {
+  // McReynolds and Blythe, SIGGRAPH 99 course notes, Gooch shading section:
+  // k_cool = (0,0,.4) + .2 kd, k_warm = (.4,.4,0) + .6 kd.
+  GoochParams p;
+  p.kd = Color(0.5, 0.25, 1.0);
+  EXPECT_TRUE(color_near(gooch_cool(p), Color(0.0, 0.0, 0.4) + 0.2 * p.kd, 1e-15));
+  EXPECT_TRUE(color_near(gooch_warm(p), Color(0.4, 0.4, 0.0) + 0.6 * p.kd, 1e-15));
+  // Every cool-to-warm model starts from the same ends.
+  const TwoLightParams t;
+  const MetalParams m;
+  EXPECT_EQ(t.alpha, p.alpha);
+  EXPECT_EQ(t.beta, p.beta);
+  EXPECT_EQ(m.alpha, p.alpha);
+  EXPECT_EQ(m.beta, p.beta);
+  EXPECT_EQ(cool_warm_presets().front().name, "mcreynolds-blythe");
+  ASSERT_NE(find_cool_warm_preset("qt3d"), nullptr);
+  EXPECT_EQ(find_cool_warm_preset("qt3d")->alpha, 0.25);
+  EXPECT_EQ(find_cool_warm_preset("nope"), nullptr);
 }
 
 TEST(Gooch, HighlightBlendsTowardsWhite) {

@@ -155,6 +155,35 @@ TEST(SuiteFile, UnknownLightingModelListsTheValidOnes) {
   EXPECT_NE(e.find("gooch"), std::string::npos) << e;
 }
 
+TEST(SuiteFile, ACoolToWarmPresetSetsTheEndsAndKeysBesideItOverride) {
+  const auto lighting_of = [](const std::string& table) {
+    return parse_suite("[[case]]\nname = \"c\"\nmodel = \"sphere\"\nlighting = " + table + "\n", "/tmp/x/suite.toml")
+        .cases.at(0)
+        .lighting;
+  };
+  // The defaults are McReynolds and Blythe's; "qt3d" gives Qt3D's.
+  const auto plain = std::get<lighting::GoochParams>(lighting_of("{ model = \"gooch\" }"));
+  EXPECT_EQ(plain.alpha, lighting::kCoolWarmDefault.alpha);
+  EXPECT_EQ(plain.beta, lighting::kCoolWarmDefault.beta);
+  const auto qt = std::get<lighting::GoochParams>(lighting_of("{ model = \"gooch\", preset = \"qt3d\" }"));
+  EXPECT_EQ(qt.alpha, 0.25);
+  EXPECT_EQ(qt.beta, 0.5);
+  EXPECT_EQ(qt.b, 0.4);
+  // A key beside the preset wins, whichever comes first in the table.
+  const auto mixed = std::get<lighting::GoochParams>(lighting_of("{ model = \"gooch\", beta = 0.9, preset = \"qt3d\" }"));
+  EXPECT_EQ(mixed.beta, 0.9);
+  EXPECT_EQ(mixed.alpha, 0.25);
+  // The other cool-to-warm models take it too.
+  EXPECT_EQ(std::get<lighting::TwoLightParams>(lighting_of("{ model = \"two_light\", preset = \"qt3d\" }")).alpha, 0.25);
+  EXPECT_EQ(std::get<lighting::MetalParams>(lighting_of("{ model = \"metal\", preset = \"qt3d\" }")).beta, 0.5);
+
+  std::string e = error_of("[[case]]\nname = \"c\"\nmodel = \"sphere\"\nlighting = { model = \"gooch\", preset = \"k9\" }\n");
+  EXPECT_NE(e.find(":4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("preset: expected one of mcreynolds-blythe, qt3d, got \"k9\""), std::string::npos) << e;
+  e = error_of("[[case]]\nname = \"c\"\nmodel = \"sphere\"\nlighting = { model = \"lambert\", preset = \"qt3d\" }\n");
+  EXPECT_NE(e.find("model 'lambert' has no cool-to-warm ends"), std::string::npos) << e;
+}
+
 TEST(SuiteFile, MissingModelOrLightingOrDuplicateNames) {
   EXPECT_NE(error_of("[[case]]\nname = \"c\"\nlighting = { model = \"lambert\" }\n").find("model: missing"), std::string::npos);
   EXPECT_NE(error_of("[[case]]\nname = \"c\"\nmodel = \"sphere\"\n").find("lighting: missing"), std::string::npos);
