@@ -30,11 +30,36 @@ find_package(assimp REQUIRED)
 pkg_check_modules(tomlplusplus REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(xxhash REQUIRED IMPORTED_TARGET libxxhash)
 
-# The data flow, one folder a stage: models/ -> lighting/ -> harness/ (context,
-# render passes, images, comparison, suites, reports, the CLI) -> references/.
-add_subdirectory(models)
-add_subdirectory(lighting)
-add_subdirectory(harness)
+include(GoochLayers)
+
+# The layers, bottom up, one folder and one library each; a layer may use
+# only the layers it names under USES (and what those use). GL_FREE layers
+# never see GL or EGL, OIIO_FREE ones never OpenImageIO: checked over the
+# link graph when this file is configured and over every #include line by the
+# CTest test layering.includes (cmake/GoochLayers.cmake).
+#          layer     folder            restrictions        may use
+gooch_layer(core     harness/core      GL_FREE OIIO_FREE)  # errors and exit codes, case status, files, threads
+gooch_layer(image    harness/image     GL_FREE OIIO_FREE)  # images in memory, no I/O
+gooch_layer(compare  harness/compare   GL_FREE OIIO_FREE  USES image core)  # metrics, the pass rule, FLIP
+gooch_layer(image_io harness/image_io  GL_FREE            USES image core)  # image files (OpenImageIO, as a module)
+gooch_layer(lighting lighting          GL_FREE OIIO_FREE  USES core)        # the paper's models, CPU twins of the GLSL
+gooch_layer(models   models            GL_FREE OIIO_FREE  USES core)        # meshes, import, edges
+gooch_layer(scene    harness/scene     GL_FREE OIIO_FREE  USES models lighting core)  # camera, target and colour formats
+gooch_layer(gl       harness/gl                           USES core)        # contexts and entry points
+gooch_layer(render   harness/render                       USES gl scene image lighting models core)  # GL passes
+gooch_layer(suite    harness/suite     GL_FREE OIIO_FREE  USES scene compare lighting core)  # suite files
+gooch_layer(truth    harness/truth     GL_FREE OIIO_FREE  USES scene image lighting models core)  # CPU ground truth
+gooch_layer(report   harness/report    GL_FREE OIIO_FREE  USES compare core)  # JSON, JUnit, HTML, console
+gooch_layer(runner   harness/runner                       USES suite report render truth image_io)  # check, bless, render
+gooch_layer(stress   harness/stress                       USES render)        # numerical stress
+gooch_layer(bench    harness/bench                        USES runner)        # time against error
+gooch_layer(cli      harness/cli       TARGET gooch       USES bench stress runner)  # the gooch command
+
+get_property(gooch_layers GLOBAL PROPERTY GOOCH_LAYERS)
+foreach(layer IN LISTS gooch_layers)
+  get_property(folder GLOBAL PROPERTY GOOCH_LAYER_${layer}_FOLDER)
+  add_subdirectory(${folder})
+endforeach()
 
 if(GOOCH_BUILD_FUZZERS)
   enable_testing()  # the fuzz smoke runs (label fuzz) are CTest tests
@@ -49,3 +74,5 @@ endif()
 if(GOOCH_BUILD_BENCHMARKS)
   add_subdirectory(microbench)
 endif()
+
+gooch_check_layers()

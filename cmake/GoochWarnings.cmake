@@ -16,7 +16,10 @@ if(GOOCH_SANITIZE)
   target_compile_options(gooch_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(gooch_flags INTERFACE -fsanitize=address,undefined)
 endif()
-target_include_directories(gooch_flags INTERFACE ${PROJECT_SOURCE_DIR})
+# Includes name paths from the repository root ("harness/compare/flip.h"),
+# also in a project that builds only part of the tree (tests/layering).
+get_filename_component(GOOCH_ROOT ${CMAKE_CURRENT_LIST_DIR}/.. ABSOLUTE)
+target_include_directories(gooch_flags INTERFACE ${GOOCH_ROOT})
 target_compile_definitions(gooch_flags INTERFACE GOOCH_VERSION="${PROJECT_VERSION}"
   GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 

@@ -36,7 +36,7 @@ endfunction()
 
 gooch_add_fuzzer(fuzz_suite_parser suite_parser_fuzzer.cpp gooch_suite)
 gooch_add_fuzzer(fuzz_mesh_import mesh_import_fuzzer.cpp gooch_models)
-gooch_add_fuzzer(fuzz_image_read image_read_fuzzer.cpp gooch_image)
+gooch_add_fuzzer(fuzz_image_read image_read_fuzzer.cpp gooch_image_io)
 
 # Smoke runs: 15 s each on the seed corpus, with a fixed seed so that CI
 # repeats the same mutations (a faster machine only goes further along them) (read-only: new inputs go to a

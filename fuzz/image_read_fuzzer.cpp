@@ -1,4 +1,4 @@
-// libFuzzer target: the image loader (harness/image/image_io.h) through a
+// libFuzzer target: the image loader (harness/image_io/image_io.h) through a
 // temporary file, since read_image takes a path and OpenImageIO picks the
 // reader by extension. The first byte chooses PNG, EXR or TIFF.
 // Rejections must be gooch::Error; anything else is a bug.
@@ -12,7 +12,7 @@
 
 #include "fuzz/fuzz_input_file.h"
 #include "harness/core/error.h"
-#include "harness/image/image_io.h"
+#include "harness/image_io/image_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;

@@ -1,32 +1,34 @@
-# Tests mirror the source tree. Each area is one GoogleTest binary; CTest
-# runs it twice, as `<area>.unit` (no GL) and `<area>.gl` (test suites whose
-# names start with Gl, label `gl`), one process each, so OpenImageIO's start-up
-# and context creation are paid once per binary rather than once per test.
-find_package(GTest REQUIRED)
-include(GoogleTest)
+# Tests mirror the source tree, one GoogleTest binary an area
+# (cmake/GoochTesting.cmake: gooch_add_test_binary).
+include(GoochTesting)
 
-add_library(gooch_test_support STATIC support/gl_test.cpp support/test_main.cpp)
-gooch_target_defaults(gooch_test_support)
-target_link_libraries(gooch_test_support PUBLIC gooch_render GTest::gtest)
-target_compile_definitions(gooch_test_support PRIVATE GOOCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
-
-# gooch_add_test_binary(<area> SOURCES ... [LIBS ...])
-function(gooch_add_test_binary area)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  set(target ${area}_tests)
-  add_executable(${target} ${T_SOURCES})
-  gooch_target_defaults(${target})
-  target_link_libraries(${target} PRIVATE gooch_test_support ${T_LIBS})
-  set(env "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache" "GOOCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-  add_test(NAME ${area}.unit COMMAND ${target} --gtest_filter=-Gl*)
-  set_tests_properties(${area}.unit PROPERTIES LABELS unit ENVIRONMENT "${env}")
-  add_test(NAME ${area}.gl COMMAND ${target} --gtest_filter=Gl*)
-  set_tests_properties(${area}.gl PROPERTIES LABELS gl ENVIRONMENT "${env}" SKIP_RETURN_CODE 77)
-endfunction()
+# The GL test support: one shared context per backend (tests/support/gl_test.h).
+add_library(gooch_test_gl STATIC support/gl_test.cpp)
+gooch_target_defaults(gooch_test_gl)
+target_link_libraries(gooch_test_gl PUBLIC gooch_gl GTest::gtest)
 
 # Each area that has a CMakeLists.txt is built.
-foreach(area models lighting harness regression stress)
+foreach(area models lighting harness regression stress layering)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Every CTest entry of a test binary selects at least one test case, and no
+# suite of a unit entry is a GL one (named Gl*, or instantiated as .../Gl*):
+# an entry that runs nothing asserts nothing.
+get_property(entries GLOBAL PROPERTY GOOCH_TEST_ENTRIES)
+list(JOIN entries "\n" entries_text)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_entries.txt CONTENT "${entries_text}\n")
+add_test(NAME tests.entries
+         COMMAND ${CMAKE_COMMAND} -DENTRIES=${CMAKE_CURRENT_BINARY_DIR}/test_entries.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_entries.cmake)
+set_tests_properties(tests.entries PROPERTIES LABELS unit)
+# ... and the check fails where it should: an entry whose filter selects nothing.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_entries_empty.txt
+     CONTENT "$<TARGET_FILE:compare_tests>|Gl*|gl|compare.gl (made up: selects nothing)\n")
+add_test(NAME tests.entries-detects-an-empty-entry
+         COMMAND ${CMAKE_COMMAND} -DENTRIES=${CMAKE_CURRENT_BINARY_DIR}/test_entries_empty.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_entries.cmake)
+set_tests_properties(tests.entries-detects-an-empty-entry PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "compare.gl \\(made up: selects nothing\\) runs no test case")

@@ -31,15 +31,15 @@ namespace {
 
 struct Sweep {
   std::vector<int> resolutions, samples, tessellations;
-  std::vector<render::ColorFormat> formats;
+  std::vector<scene::ColorFormat> formats;
 };
 
 Sweep sweep_values(bool quick) {
-  if (quick) return {{32, 64}, {1, 4}, {2, 3}, {render::ColorFormat::rgba8, render::ColorFormat::rgba32f}};
+  if (quick) return {{32, 64}, {1, 4}, {2, 3}, {scene::ColorFormat::rgba8, scene::ColorFormat::rgba32f}};
   return {{256, 512, 1024},
           {1, 2, 4},
           {2, 3, 4, 5, 6},
-          {render::ColorFormat::rgba8, render::ColorFormat::rgba16f, render::ColorFormat::rgba32f}};
+          {scene::ColorFormat::rgba8, scene::ColorFormat::rgba16f, scene::ColorFormat::rgba32f}};
 }
 
 bool is_sphere(const suite::ModelSpec& m) {
@@ -149,8 +149,8 @@ class FloorRenderer {
 
   render::RenderTarget& target(const suite::CaseSpec& spec) {
     // The target the case renders into, as its render plan allocates it.
-    const render::TargetSpec want = runner::plan_case(spec).target;
-    const auto same = [&](const render::TargetSpec& a) {
+    const scene::TargetSpec want = runner::plan_case(spec).target;
+    const auto same = [&](const scene::TargetSpec& a) {
       return a.width == want.width && a.height == want.height && a.color == want.color && a.depth == want.depth &&
              a.samples == want.samples;
     };
@@ -229,10 +229,10 @@ std::vector<Configuration> sweep_case(const suite::CaseSpec& spec, bool quick) {
     exact_spec.per_vertex = false;
     add("model", "gooch (exact)", exact_spec);
   }
-  for (render::ColorFormat f : sweep.formats) {
+  for (scene::ColorFormat f : sweep.formats) {
     suite::CaseSpec s = base;
     s.color_format = f;
-    add("format", render::to_string(f), s);
+    add("format", scene::to_string(f), s);
   }
   if (runner::plan_case(spec).lines()) {
     for (bool on : {true, false}) {
@@ -326,7 +326,7 @@ std::vector<BenchRow> run_bench(const suite::Suite& suite, runner::GlCaseRendere
         r.width = s.width;
         r.height = s.height;
         r.samples = s.samples;
-        r.format = render::to_string(s.color_format);
+        r.format = scene::to_string(s.color_format);
         r.tessellation = s.model.procedural.empty() ? 0 : s.model.tessellation;
         r.per_vertex = spec_per_vertex(s);
         r.model = std::string(lighting::model_name(s.lighting));

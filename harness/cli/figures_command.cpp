@@ -9,8 +9,8 @@
 
 #include "harness/cli/commands.h"
 #include "harness/core/error.h"
-#include "harness/image/image_backend.h"
-#include "harness/image/image_io.h"
+#include "harness/image_io/image_backend.h"
+#include "harness/image_io/image_io.h"
 #include "harness/report/html_report.h"
 #include "harness/runner/case_renderer.h"
 #include "harness/runner/contact_sheet.h"

@@ -5,7 +5,7 @@
 #include "harness/cli/commands.h"
 #include "harness/core/error.h"
 #include "harness/gl/context.h"
-#include "harness/image/image_io.h"
+#include "harness/image_io/image_io.h"
 #include "harness/render/render_target.h"
 #include "harness/render/surface_pass.h"
 #include "harness/render/uniforms.h"
@@ -30,7 +30,7 @@ Run add_sample_command(CLI::App& app) {
   return [o]() {
     auto ctx = gl::create_context(o->context);
     const models::Mesh sphere = models::uv_sphere(96, 48);
-    render::TargetSpec spec;
+    scene::TargetSpec spec;
     spec.width = spec.height = o->size;
     spec.samples = o->samples;
     render::RenderTarget target(spec);
@@ -38,8 +38,8 @@ Run add_sample_command(CLI::App& app) {
     const render::Program program = render::build_surface_program({"lighting/lambert.glsl", false});
 
     render::SurfaceFrame frame;
-    frame.camera = render::fit_camera(sphere.bounds(), {}, 1.0);
-    frame.light_direction = render::paper_light_direction(frame.camera);
+    frame.camera = scene::fit_camera(sphere.bounds(), {}, 1.0);
+    frame.light_direction = scene::paper_light_direction(frame.camera);
     target.bind_for_drawing();
     using namespace gooch::gl;
     glClearColor(1.0f, 1.0f, 1.0f, 1.0f);

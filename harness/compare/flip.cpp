@@ -7,11 +7,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <glm/glm.hpp>
 #include <vector>
 
 #include "harness/compare/parallel_rows.h"
-#include "harness/core/error.h"
 
 namespace gooch::compare {
 namespace {
@@ -329,12 +330,12 @@ double feature_sigma(double ppd) { return 0.5 * kFeatureWidthDegrees * ppd; }
 
 ImageF flip_error_map(const ImageF& test, const ImageF& reference, const FlipOptions& options) {
   if (test.width != reference.width || test.height != reference.height) {
-    throw Error(ExitCode::input, "FLIP: test " + std::to_string(test.width) + "x" + std::to_string(test.height) +
+    throw std::invalid_argument("FLIP: test " + std::to_string(test.width) + "x" + std::to_string(test.height) +
                                      " vs reference " + std::to_string(reference.width) + "x" +
                                      std::to_string(reference.height));
   }
   if (!(options.pixels_per_degree > 0)) {
-    throw Error(ExitCode::input, "FLIP: pixels_per_degree must be > 0, got " + std::to_string(options.pixels_per_degree));
+    throw std::invalid_argument("FLIP: pixels_per_degree must be > 0, got " + std::to_string(options.pixels_per_degree));
   }
   ImageF map(test.width, test.height, 1, 0.0f);
   if (map.empty()) return map;

@@ -30,7 +30,8 @@ struct FlipOptions {
 };
 
 // Per-pixel FLIP in [0,1] as a ONE-channel image (channels == 1) of the
-// images' size. Throws gooch::Error(ExitCode::input) when the sizes differ.
+// images' size. Throws std::invalid_argument when the sizes differ or
+// pixels_per_degree is not positive.
 ImageF flip_error_map(const ImageF& test, const ImageF& reference, const FlipOptions& options = {});
 
 // Mean of channel 0 of a FLIP map (0 for an empty map).

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "harness/compare/flip.h"
 #include "harness/compare/parallel_rows.h"
-#include "harness/core/error.h"
 
 namespace gooch::compare {
 namespace {
@@ -165,7 +165,7 @@ void compare_band(const ImageF& a, const ImageF& b, const Tolerance& t, int y0, 
 }
 
 void require_same_shape(const ImageF& a, const ImageF& b, const char* what) {
-  if (!same_shape(a, b)) throw Error(ExitCode::input, std::string(what) + ": " + shape_mismatch(a, b));
+  if (!same_shape(a, b)) throw std::invalid_argument(std::string(what) + ": " + shape_mismatch(a, b));
 }
 
 }  // namespace
@@ -236,10 +236,19 @@ CompareResults compare_images(const ImageF& actual, const ImageF& reference, con
   return r;
 }
 
-Status judge(const CompareResults& r, const Tolerance& t, std::string* why) {
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::pass: return "pass";
+    case Verdict::warn: return "warn";
+    case Verdict::fail: return "fail";
+  }
+  return "?";
+}
+
+Verdict judge(const CompareResults& r, const Tolerance& t, std::string* why) {
   auto fail = [&](std::string text) {
     if (why) *why = std::move(text);
-    return Status::fail;
+    return Verdict::fail;
   };
   if (r.size_mismatch) return fail(r.message);
   if (r.max_fail_error > t.hard_max) {
@@ -271,10 +280,10 @@ Status judge(const CompareResults& r, const Tolerance& t, std::string* why) {
       *why = std::to_string(r.count_fail) + " pixels differ (fraction " + std::to_string(r.fraction_over) +
              " > warn_fraction " + std::to_string(t.warn_fraction) + ")";
     }
-    return Status::warn;
+    return Verdict::warn;
   }
   if (why) why->clear();
-  return Status::pass;
+  return Verdict::pass;
 }
 
 ImageF difference_image(const ImageF& a, const ImageF& b, double amplify) {

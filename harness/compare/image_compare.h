@@ -3,6 +3,12 @@
 // plain structs, in the manner of OpenImageIO's ImageBufAlgo::compare and
 // dEQP's tcuImageCompare. Every channel (alpha included) is compared.
 //
+// A library of its own (gooch_compare): it depends on in-memory images
+// (harness/image/image.h) and nothing else of gooch, so that it knows no GL,
+// no image files, no runner status and no exit codes. Its verdict is Verdict
+// below; misuse (images of different sizes where one size is required)
+// throws std::invalid_argument.
+//
 // THE PASS RULE (judge): for every pixel, d_c = |actual_c - reference_c| per
 // channel; a NaN in either image makes d_c = +infinity (maximal difference).
 //   1. A pixel "differs" when some d_c > threshold (count_over).
@@ -26,10 +32,13 @@
 #include <string>
 #include <utility>
 
-#include "harness/core/status.h"
 #include "harness/image/image.h"
 
 namespace gooch::compare {
+
+// The outcome of the pass rule, ordered by severity (a worse verdict compares greater).
+enum class Verdict { pass = 0, warn = 1, fail = 2 };
+const char* to_string(Verdict v);  // "pass" | "warn" | "fail"
 
 struct Tolerance {
   double threshold = 2.0 / 255;  // per-channel absolute difference above which a pixel differs
@@ -75,14 +84,15 @@ CompareResults compare_images(const ImageF& actual, const ImageF& reference, con
 
 // The pass rule above. When `why` is not null it receives the first reason
 // for a fail or warn ("" for pass).
-Status judge(const CompareResults& results, const Tolerance& tolerance, std::string* why = nullptr);
+Verdict judge(const CompareResults& results, const Tolerance& tolerance, std::string* why = nullptr);
 
 // |a - b| * amplify per colour channel, clamped to [0,1] (NaN shows as 1),
-// alpha 1. Throws gooch::Error(ExitCode::input) when the sizes differ.
+// alpha 1. Throws std::invalid_argument naming both sizes when they differ.
 ImageF difference_image(const ImageF& a, const ImageF& b, double amplify = 10.0);
 
 // Where the pass rule bites: red where a pixel fails after the shift test,
 // grey where it differed but a shift matched it, black elsewhere; alpha 1.
+// Throws std::invalid_argument naming both sizes when they differ.
 ImageF error_mask(const ImageF& a, const ImageF& b, const Tolerance& tolerance);
 
 }  // namespace gooch::compare

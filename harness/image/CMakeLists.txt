@@ -1,14 +1,4 @@
-# Images in memory (image.h) and on disk (image_io.h). OpenImageIO is linked
-# only into the module libgooch_oiio.so, which image_io.cpp opens on first
-# use: see image_backend.h for why (0.35 s of start-up otherwise).
-add_library(gooch_image STATIC image.cpp image_io.cpp)
+# Images in memory (image.h): no files, no GL, no dependencies. Image files
+# are the image_io layer's (harness/image_io).
+add_library(gooch_image STATIC image.cpp)
 gooch_target_defaults(gooch_image)
-target_link_libraries(gooch_image PUBLIC gooch_core PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
-target_compile_definitions(gooch_image PRIVATE GOOCH_MODULE_DIR="${PROJECT_BINARY_DIR}")
-
-add_library(gooch_oiio MODULE oiio_module.cpp image.cpp ../core/error.cpp)
-target_link_libraries(gooch_oiio PRIVATE gooch_flags PkgConfig::OpenImageIO)
-set_target_properties(gooch_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
-  CXX_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
-# Whatever links gooch_image needs the module at run time: build it first.
-add_dependencies(gooch_image gooch_oiio)

@@ -2,7 +2,10 @@
 // In-memory images: row-major, top-left origin (row 0 is the top of the
 // picture, as image files store it; GL's bottom-left readback is flipped once,
 // in RenderTarget). Float images hold the values as shaded: by default display
-// values with no transfer function applied (see lighting/colour.h).
+// values with no transfer function applied, as SIG98 shades (a case with
+// srgb_output shades linearly and encodes sRGB in
+// harness/render/shaders/output_encoding.glsl). No files here: those are the
+// image_io layer's (harness/image_io/image_io.h).
 
 #include <cstddef>
 #include <cstdint>

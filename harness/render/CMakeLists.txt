@@ -1,14 +1,14 @@
 # Render passes: shader sources, programs, the offscreen target, uploaded
-# meshes, cameras and the passes that draw a case.
+# meshes and the passes that draw a case (cameras and target specs are the
+# GL-free scene layer's).
 add_library(gooch_render STATIC
   shader_source.cpp
   program.cpp
   render_target.cpp
   gpu_mesh.cpp
-  camera.cpp
   surface_pass.cpp
   line_pass.cpp
   lighting_binding.cpp)
 gooch_target_defaults(gooch_render)
 gooch_embed_shaders(gooch_render)
-target_link_libraries(gooch_render PUBLIC gooch_gl gooch_image gooch_models gooch_lighting glm::glm)
+target_link_libraries(gooch_render PUBLIC gooch_gl gooch_scene gooch_image gooch_models gooch_lighting glm::glm)

@@ -104,7 +104,7 @@ std::vector<glm::vec3> shade_on_gpu(const lighting::AnyParams& params, std::span
   bind_model_params(program, params);
   program.set("two_light_pass", 0);
 
-  RenderTarget target({width, height, ColorFormat::rgba32f, DepthFormat::none, 1});
+  RenderTarget target({width, height, scene::ColorFormat::rgba32f, scene::DepthFormat::none, 1});
   const GLuint textures[3] = {upload_texture(normals, width, height), upload_texture(lights, width, height),
                               upload_texture(views, width, height)};
   const char* samplers[3] = {"u_normals", "u_lights", "u_views"};

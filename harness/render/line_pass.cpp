@@ -30,7 +30,7 @@ LinePass::~LinePass() {
   if (depth_texture_) glDeleteTextures(1, &depth_texture_);
 }
 
-void LinePass::copy_depth(const TargetSpec& target) {
+void LinePass::copy_depth(const scene::TargetSpec& target) {
   GLint bound = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
   if (!depth_texture_ || depth_width_ != target.width || depth_height_ != target.height ||
@@ -38,7 +38,7 @@ void LinePass::copy_depth(const TargetSpec& target) {
     if (depth_fbo_) glDeleteFramebuffers(1, &depth_fbo_);
     if (depth_texture_) glDeleteTextures(1, &depth_texture_);
     // Blits of depth need identical formats on both sides.
-    const GLenum internal = target.depth == DepthFormat::d32f ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24;
+    const GLenum internal = target.depth == scene::DepthFormat::d32f ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24;
     glGenTextures(1, &depth_texture_);
     glBindTexture(GL_TEXTURE_2D, depth_texture_);
     glTexStorage2D(GL_TEXTURE_2D, 1, internal, target.width, target.height);
@@ -68,10 +68,10 @@ void LinePass::copy_depth(const TargetSpec& target) {
   check_errors("line pass: copying the surface depth");
 }
 
-void LinePass::draw(const models::EdgeSegments& lines, const Camera& camera, const glm::dmat4& model,
-                    const TargetSpec& target, const LineStyle& style) {
+void LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& camera, const glm::dmat4& model,
+                    const scene::TargetSpec& target, const LineStyle& style) {
   if (lines.total() == 0) return;
-  const bool depth_test = target.depth != DepthFormat::none;
+  const bool depth_test = target.depth != scene::DepthFormat::none;
   if (depth_test) copy_depth(target);
 
   // ITI's order: creases, silhouettes over them, boundaries last.

@@ -32,7 +32,7 @@
 #include <glm/glm.hpp>
 
 #include "harness/gl/gl.h"
-#include "harness/render/camera.h"
+#include "harness/scene/camera.h"
 #include "harness/render/program.h"
 #include "harness/render/render_target.h"
 #include "models/edge_extraction.h"
@@ -58,16 +58,16 @@ class LinePass {
   // surface pass: its depth is the surface to test against), whose size and
   // depth format `target` gives. Segments are in the mesh's object space,
   // placed by `model`. With target.depth == none every line is drawn.
-  void draw(const models::EdgeSegments& lines, const Camera& camera, const glm::dmat4& model, const TargetSpec& target,
+  void draw(const models::EdgeSegments& lines, const scene::Camera& camera, const glm::dmat4& model, const scene::TargetSpec& target,
             const LineStyle& style);
 
  private:
-  void copy_depth(const TargetSpec& target);
+  void copy_depth(const scene::TargetSpec& target);
   Program program_;
   GLuint vao_ = 0, vertices_ = 0;
   GLuint depth_texture_ = 0, depth_fbo_ = 0;
   int depth_width_ = 0, depth_height_ = 0;
-  DepthFormat depth_format_ = DepthFormat::none;
+  scene::DepthFormat depth_format_ = scene::DepthFormat::none;
 };
 
 }  // namespace gooch::render

@@ -11,46 +11,17 @@ namespace gooch::render {
 
 using namespace gooch::gl;
 
-const char* to_string(ColorFormat f) {
-  switch (f) {
-    case ColorFormat::rgba8: return "rgba8";
-    case ColorFormat::rgba16f: return "rgba16f";
-    case ColorFormat::rgba32f: return "rgba32f";
-  }
-  return "?";
-}
-const char* to_string(DepthFormat f) {
-  switch (f) {
-    case DepthFormat::none: return "none";
-    case DepthFormat::d24: return "d24";
-    case DepthFormat::d32f: return "d32f";
-  }
-  return "?";
-}
-ColorFormat parse_color_format(const std::string& s) {
-  if (s == "rgba8") return ColorFormat::rgba8;
-  if (s == "rgba16f") return ColorFormat::rgba16f;
-  if (s == "rgba32f") return ColorFormat::rgba32f;
-  throw Error(ExitCode::usage, "unknown colour format '" + s + "': expected rgba8, rgba16f or rgba32f");
-}
-DepthFormat parse_depth_format(const std::string& s) {
-  if (s == "none") return DepthFormat::none;
-  if (s == "d24") return DepthFormat::d24;
-  if (s == "d32f") return DepthFormat::d32f;
-  throw Error(ExitCode::usage, "unknown depth format '" + s + "': expected none, d24 or d32f");
-}
-
 namespace {
 
-GLenum color_internal(ColorFormat f) {
+GLenum color_internal(scene::ColorFormat f) {
   switch (f) {
-    case ColorFormat::rgba8: return GL_RGBA8;
-    case ColorFormat::rgba16f: return GL_RGBA16F;
-    case ColorFormat::rgba32f: return GL_RGBA32F;
+    case scene::ColorFormat::rgba8: return GL_RGBA8;
+    case scene::ColorFormat::rgba16f: return GL_RGBA16F;
+    case scene::ColorFormat::rgba32f: return GL_RGBA32F;
   }
   return GL_RGBA8;
 }
-GLenum depth_internal(DepthFormat f) { return f == DepthFormat::d32f ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24; }
+GLenum depth_internal(scene::DepthFormat f) { return f == scene::DepthFormat::d32f ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24; }
 
 const char* framebuffer_status_name(GLenum s) {
   switch (s) {
@@ -86,12 +57,12 @@ GLuint make_renderbuffer(GLenum internal, int samples, int w, int h, const char*
 
 }  // namespace
 
-void validate_target_spec(const TargetSpec& spec) {
+void validate_target_spec(const scene::TargetSpec& spec) {
   GLint max_samples = 0, max_rb = 0, max_vp[2] = {0, 0};
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_vp);
-  const int limit = std::min({kMaxTargetSize, int(max_rb), int(max_vp[0]), int(max_vp[1])});
+  const int limit = std::min({scene::kMaxTargetSize, int(max_rb), int(max_vp[0]), int(max_vp[1])});
   if (spec.width < 1 || spec.height < 1 || spec.width > limit || spec.height > limit) {
     throw Error(ExitCode::unsupported, "render target " + std::to_string(spec.width) + "x" +
                                            std::to_string(spec.height) + " is outside 1x1.." + std::to_string(limit) +
@@ -109,7 +80,7 @@ void validate_target_spec(const TargetSpec& spec) {
   }
 }
 
-RenderTarget::RenderTarget(const TargetSpec& spec) : spec_(spec) {
+RenderTarget::RenderTarget(const scene::TargetSpec& spec) : spec_(spec) {
   validate_target_spec(spec);
   check_errors("before creating the render target");
   try {
@@ -127,7 +98,7 @@ RenderTarget::RenderTarget(const TargetSpec& spec) : spec_(spec) {
     } else {
       draw_fbo_ = resolve_fbo_;
     }
-    if (spec.depth != DepthFormat::none) {
+    if (spec.depth != scene::DepthFormat::none) {
       draw_depth_ = make_renderbuffer(depth_internal(spec.depth), spec.samples, spec.width, spec.height,
                                       "glRenderbufferStorage(depth)");
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, draw_depth_);

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/render/camera.h"
+#include "harness/scene/camera.h"
 #include "harness/render/gpu_mesh.h"
 #include "harness/render/program.h"
 
@@ -41,7 +41,7 @@ Program build_surface_program(const SurfaceVariant& variant);
 
 struct SurfaceFrame {
   glm::dmat4 model{1.0};
-  Camera camera;
+  scene::Camera camera;
   glm::dvec3 light_direction{0.0, 0.0, 1.0};  // unit, towards the light (world space)
 };
 

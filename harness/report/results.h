@@ -16,6 +16,17 @@ namespace gooch::report {
 using compare::CompareResults;
 using compare::Tolerance;
 
+// The case status of a comparison's verdict (the case statuses beyond these
+// three, such as missing-reference and error, are the runner's).
+inline Status to_status(compare::Verdict v) {
+  switch (v) {
+    case compare::Verdict::pass: return Status::pass;
+    case compare::Verdict::warn: return Status::warn;
+    case compare::Verdict::fail: return Status::fail;
+  }
+  return Status::error;
+}
+
 struct CaseResult {
   std::string suite, name;
   Status status = Status::pass;

@@ -16,8 +16,8 @@ using namespace gooch::gl;
 
 std::string RenderPlan::describe() const {
   std::ostringstream s;
-  s << "target " << target.width << "x" << target.height << " " << render::to_string(target.color) << " depth "
-    << render::to_string(target.depth) << ", " << target.samples << (target.samples == 1 ? " sample" : " samples")
+  s << "target " << target.width << "x" << target.height << " " << scene::to_string(target.color) << " depth "
+    << scene::to_string(target.depth) << ", " << target.samples << (target.samples == 1 ? " sample" : " samples")
     << (target.samples > 1 ? " (multisample storage + resolve)" : " (no multisample storage, no resolve)") << "\n";
   for (size_t i = 0; i < passes.size(); ++i) s << "  " << i + 1 << ". " << passes[i] << "\n";
   if (!edge_classification) s << "  (no edge classification: the case draws no lines)\n";
@@ -38,7 +38,7 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
   p.creases = spec.edges.creases && spec.edges.crease_width > 0.0;
   p.edge_classification = p.lines();
   p.silhouette_extraction = p.silhouettes;
-  p.target = {spec.width, spec.height, spec.color_format, render::DepthFormat::d24, spec.samples};
+  p.target = {spec.width, spec.height, spec.color_format, scene::DepthFormat::d24, spec.samples};
   p.passes.push_back("clear to the background colour");
   p.passes.push_back(std::string("surface: ") + p.model + (p.per_vertex ? " per vertex (Gouraud)" : " per pixel") +
                      (p.stripe_table ? ", stripe table bound" : "") +
@@ -95,8 +95,8 @@ CaseView case_view(const suite::CaseSpec& spec, const models::Mesh& mesh) {
   for (const glm::vec3& p : mesh.positions) {
     radius = std::max(radius, glm::length(glm::dvec3(v.model * glm::dvec4(glm::dvec3(p), 1.0)) - centre));
   }
-  v.camera = render::fit_camera(world, spec.camera, double(spec.width) / double(spec.height), radius);
-  v.light = spec.light ? *spec.light : render::paper_light_direction(v.camera);
+  v.camera = scene::fit_camera(world, spec.camera, double(spec.width) / double(spec.height), radius);
+  v.light = spec.light ? *spec.light : scene::paper_light_direction(v.camera);
   return v;
 }
 
@@ -165,8 +165,8 @@ const render::Program& GlCaseRenderer::program(const suite::CaseSpec& spec, cons
   return it->second;
 }
 
-render::RenderTarget& GlCaseRenderer::target(const render::TargetSpec& spec) {
-  const auto same = [](const render::TargetSpec& a, const render::TargetSpec& b) {
+render::RenderTarget& GlCaseRenderer::target(const scene::TargetSpec& spec) {
+  const auto same = [](const scene::TargetSpec& a, const scene::TargetSpec& b) {
     return a.width == b.width && a.height == b.height && a.color == b.color && a.depth == b.depth &&
            a.samples == b.samples;
   };
@@ -182,7 +182,7 @@ render::RenderTarget& GlCaseRenderer::target(const render::TargetSpec& spec) {
 std::vector<glm::dvec2> GlCaseRenderer::sample_positions(int samples) {
   context_.make_current();
   if (samples <= 1) return {glm::dvec2(0.5, 0.5)};
-  render::RenderTarget probe({4, 4, render::ColorFormat::rgba8, render::DepthFormat::none, samples});
+  render::RenderTarget probe({4, 4, scene::ColorFormat::rgba8, scene::DepthFormat::none, samples});
   probe.bind_for_drawing();
   std::vector<glm::dvec2> out;
   for (int i = 0; i < samples; ++i) {

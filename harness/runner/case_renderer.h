@@ -12,7 +12,7 @@
 
 #include "harness/gl/context.h"
 #include "harness/image/image.h"
-#include "harness/render/camera.h"
+#include "harness/scene/camera.h"
 #include "harness/render/gpu_mesh.h"
 #include "harness/render/line_pass.h"
 #include "harness/render/program.h"
@@ -34,7 +34,7 @@ struct RenderPlan {
   bool silhouettes = false, boundaries = false, creases = false;  // line classes drawn
   bool edge_classification = false;  // adjacency needed (any line class)
   bool silhouette_extraction = false;  // per-view silhouette search
-  render::TargetSpec target;    // samples 1 means no multisample storage and no resolve
+  scene::TargetSpec target;    // samples 1 means no multisample storage and no resolve
   std::vector<std::string> passes;  // in order, for --explain
 
   bool lines() const { return silhouettes || boundaries || creases; }
@@ -48,7 +48,7 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish = true
 // The camera and light a case is drawn with (shared with the ground truth).
 struct CaseView {
   glm::dmat4 model{1.0};
-  render::Camera camera;
+  scene::Camera camera;
   glm::dvec3 light{0.0, 0.0, 1.0};
 };
 CaseView case_view(const suite::CaseSpec& spec, const models::Mesh& mesh);
@@ -97,7 +97,7 @@ class GlCaseRenderer {
   };
   ModelEntry& model_entry(const suite::ModelSpec& model);
   const render::Program& program(const suite::CaseSpec& spec, const RenderPlan& plan);
-  render::RenderTarget& target(const render::TargetSpec& spec);
+  render::RenderTarget& target(const scene::TargetSpec& spec);
 
   gl::Context& context_;
   std::map<std::string, ModelEntry> models_;

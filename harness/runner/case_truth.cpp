@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "harness/core/error.h"
-#include "harness/image/image_io.h"
+#include "harness/image_io/image_io.h"
 #include "harness/runner/case_hash.h"
 #include "harness/runner/case_renderer.h"
 #include "harness/truth/truth_renderer.h"

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "harness/core/error.h"
-#include "harness/image/image_backend.h"
+#include "harness/image_io/image_backend.h"
 
 namespace gooch::runner {
 

@@ -10,7 +10,7 @@
 #include "harness/compare/image_compare.h"
 #include "harness/core/error.h"
 #include "harness/core/files.h"
-#include "harness/image/image_io.h"
+#include "harness/image_io/image_io.h"
 #include "harness/report/console.h"
 #include "harness/report/html_report.h"
 #include "harness/report/json_results.h"
@@ -78,7 +78,7 @@ report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec&
     const compare::CompareResults metrics =
         compare::compare_images(actual, expected, tolerance, want_flip ? &flip_map : nullptr);
     std::string why;
-    result.status = compare::judge(metrics, tolerance, &why);
+    result.status = report::to_status(compare::judge(metrics, tolerance, &why));
     result.message = why;
     result.metrics = metrics;
     // The reference is shown for every case: copy it (no re-encode) when it
@@ -132,9 +132,9 @@ report::CaseResult bless_case(const suite::CaseSpec& spec, const ImageF& actual,
     try {
       const ImageF old = read_image(spec.reference.string());
       const compare::CompareResults m = compare::compare_images(actual, old, spec.tolerance);
-      const Status s = compare::judge(m, spec.tolerance);
+      const compare::Verdict s = compare::judge(m, spec.tolerance);
       result.metrics = m;
-      if (s == Status::pass && !options.bless_all) {
+      if (s == compare::Verdict::pass && !options.bless_all) {
         result.status = Status::pass;
         result.message = "kept: within tolerance of the reference";
         result.compare_ms = ms_since(t0);
@@ -142,7 +142,7 @@ report::CaseResult bless_case(const suite::CaseSpec& spec, const ImageF& actual,
       }
       char buf[160];
       std::snprintf(buf, sizeof buf, "%s: rms %.5f, max %.4f, %zu pixels over threshold",
-                    s == Status::pass ? "rewritten (--all)" : "was failing", m.rms, m.max_error, m.count_fail);
+                    s == compare::Verdict::pass ? "rewritten (--all)" : "was failing", m.rms, m.max_error, m.count_fail);
       before = m.size_mismatch ? "was failing: " + m.message : buf;
     } catch (const Error& e) {
       before = std::string("old reference unreadable: ") + e.what();

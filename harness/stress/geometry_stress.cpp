@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "harness/gl/gl.h"
-#include "harness/render/camera.h"
+#include "harness/scene/camera.h"
 #include "harness/render/gpu_mesh.h"
 #include "harness/render/lighting_binding.h"
 #include "harness/render/render_target.h"
@@ -20,8 +20,8 @@ namespace gooch::stress {
 
 using lighting::AnyParams;
 using lighting::Color;
-using render::Camera;
-using render::DepthFormat;
+using scene::Camera;
+using scene::DepthFormat;
 using namespace gooch::gl;
 
 namespace {
@@ -47,7 +47,7 @@ class Renderer {
   ImageF draw(const Scene& s) {
     const render::Program& program = this->program(s);
     const render::GpuMesh gpu(*s.mesh);
-    render::RenderTarget target({s.width, s.height, render::ColorFormat::rgba32f, s.depth, 1});
+    render::RenderTarget target({s.width, s.height, scene::ColorFormat::rgba32f, s.depth, 1});
     target.bind_for_drawing();
     glDisable(GL_BLEND);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
@@ -65,7 +65,7 @@ class Renderer {
   // Draws several meshes, in order, into one target (the depth cases).
   ImageF draw_all(const std::vector<Scene>& scenes) {
     const Scene& s0 = scenes.front();
-    render::RenderTarget target({s0.width, s0.height, render::ColorFormat::rgba32f, s0.depth, 1});
+    render::RenderTarget target({s0.width, s0.height, scene::ColorFormat::rgba32f, s0.depth, 1});
     target.bind_for_drawing();
     glDisable(GL_BLEND);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
@@ -172,10 +172,10 @@ std::uint64_t compare_with_cpu(const ImageF& image, const ImageF& normals, const
 }
 
 Camera orthographic_camera(const models::Mesh& mesh, const glm::dvec3& view_direction) {
-  render::CameraSpec spec;
+  scene::CameraSpec spec;
   spec.orthographic = true;
   spec.view_direction = view_direction;
-  return render::fit_camera(mesh.bounds(), spec, 1.0);
+  return scene::fit_camera(mesh.bounds(), spec, 1.0);
 }
 
 // The unit-scale camera moved and scaled with the model, in double: eye and
@@ -186,7 +186,7 @@ Camera transformed_camera(const Camera& unit, const models::Bounds& bounds, cons
   c.view = glm::lookAt(c.eye, offset + scale * glm::dvec3(bounds.center()), unit.up);
   c.near_plane = scale * unit.near_plane;
   c.far_plane = scale * unit.far_plane;
-  c.projection = glm::perspective(glm::radians(render::CameraSpec{}.fov_y_degrees), 1.0, c.near_plane, c.far_plane);
+  c.projection = glm::perspective(glm::radians(scene::CameraSpec{}.fov_y_degrees), 1.0, c.near_plane, c.far_plane);
   return c;
 }
 
@@ -206,8 +206,8 @@ void scale_and_offset(Renderer& r, const GeometryStressOptions& o, std::vector<S
   base.mesh = &sphere;
   base.params = lighting::default_params("gooch");
   base.width = base.height = o.size;
-  base.camera = render::fit_camera(sphere.bounds(), render::CameraSpec{}, 1.0);
-  base.light = render::paper_light_direction(base.camera);
+  base.camera = scene::fit_camera(sphere.bounds(), scene::CameraSpec{}, 1.0);
+  base.light = scene::paper_light_direction(base.camera);
   const ImageF reference = r.draw(base);
   const glm::dvec3 direction = glm::normalize(glm::dvec3(1.0, -2.0, 3.0));
   struct Placement {
@@ -294,7 +294,7 @@ void depth_ratios(Renderer& r, const GeometryStressOptions& o, std::vector<Stres
     const int standard_wrong = wrong_pixels(camera, DepthFormat::d24, nullptr);
     std::string note = "standard d24 for comparison: " + std::to_string(standard_wrong) + " pixels wrong";
     if (reversed) {
-      wrong_pixels(render::with_reversed_depth(camera), DepthFormat::d32f, &worst);
+      wrong_pixels(scene::with_reversed_depth(camera), DepthFormat::d32f, &worst);
       note = "reversed d32f, GL_GREATER; " + note;
     } else {
       wrong_pixels(camera, DepthFormat::d32f, &worst);
@@ -355,7 +355,7 @@ void constant_normal_cases(Renderer& r, const GeometryStressOptions& o, std::vec
       s.per_vertex = per_vertex;
       s.width = s.height = o.size;
       s.camera = orthographic_camera(*view.mesh, view.direction);
-      s.light = render::paper_light_direction(s.camera);
+      s.light = scene::paper_light_direction(s.camera);
       const ImageF image = r.draw(s);
       scan(image, worst, tolerance);
       const glm::dvec3 n(view.mesh->normals[0]), l(glm::vec3(s.light)), v(glm::vec3(-s.camera.gaze));
@@ -387,7 +387,7 @@ void zero_normals(Renderer& r, const GeometryStressOptions& o, std::vector<Stres
     s.normal_probe = true;
     s.width = s.height = o.size;
     s.camera = orthographic_camera(cube, {-1.0, -0.7, -0.5});
-    s.light = render::paper_light_direction(s.camera);
+    s.light = scene::paper_light_direction(s.camera);
     const ImageF normals = r.draw(s);
     s.normal_probe = false;
     s.mesh = &zero;
@@ -418,7 +418,7 @@ void sphere_cases(Renderer& r, const GeometryStressOptions& o, std::vector<Stres
   s.normal_probe = true;
   s.width = s.height = o.size;
   s.camera = orthographic_camera(sphere, {0.0, 0.0, -1.0});
-  s.light = render::paper_light_direction(s.camera);
+  s.light = scene::paper_light_direction(s.camera);
   const ImageF normals = r.draw(s);
   s.normal_probe = false;
   std::vector<std::pair<std::string, AnyParams>> cases;
@@ -462,7 +462,7 @@ void target_sizes(Renderer& r, const GeometryStressOptions& o, std::vector<Stres
     s.params = lighting::default_params("lambert");
     s.width = s.height = size;
     s.camera = orthographic_camera(sphere, {0.0, 0.0, -1.0});
-    s.light = render::paper_light_direction(s.camera);
+    s.light = scene::paper_light_direction(s.camera);
     const ImageF image = r.draw(s);
     WorstError worst;
     // The middle pixel looks at the sphere's +z pole, a vertex with normal

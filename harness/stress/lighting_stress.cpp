@@ -181,7 +181,7 @@ std::vector<glm::vec4> GlShadeProbe::evaluate(const AnyParams& params, const std
   }
   check_errors("uploading the stress probe inputs");
 
-  render::RenderTarget target({width, height, render::ColorFormat::rgba32f, render::DepthFormat::none, 1});
+  render::RenderTarget target({width, height, scene::ColorFormat::rgba32f, scene::DepthFormat::none, 1});
   target.bind_for_drawing();
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);

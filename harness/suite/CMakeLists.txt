@@ -1,3 +1,5 @@
+# Suite files (suite.toml): cases as data, every value checked at parse time.
+# GL-free: a case is described with the scene layer's camera and target specs.
 add_library(gooch_suite STATIC suite_file.cpp)
 gooch_target_defaults(gooch_suite)
-target_link_libraries(gooch_suite PUBLIC gooch_render gooch_compare gooch_lighting PRIVATE PkgConfig::tomlplusplus)
+target_link_libraries(gooch_suite PUBLIC gooch_scene gooch_compare gooch_lighting gooch_core PRIVATE PkgConfig::tomlplusplus)

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "harness/compare/image_compare.h"
-#include "harness/render/camera.h"
-#include "harness/render/render_target.h"
+#include "harness/scene/camera.h"
+#include "harness/scene/target_spec.h"
 #include "lighting/models.h"
 
 namespace gooch::suite {
@@ -58,7 +58,7 @@ struct CaseSpec {
   std::string caption;  // for reports and figure sheets
   ModelSpec model;
   TransformSpec transform;
-  render::CameraSpec camera;
+  scene::CameraSpec camera;
   std::optional<glm::dvec3> light;  // towards the light, world space; nullopt: the paper's (up-right, perpendicular to the gaze)
   lighting::AnyParams lighting;
   bool has_lighting = false;        // set once a table named the lighting model
@@ -67,7 +67,7 @@ struct CaseSpec {
   EdgeSpec edges;
   int width = 512, height = 512;
   int samples = 4;
-  render::ColorFormat color_format = render::ColorFormat::rgba8;
+  scene::ColorFormat color_format = scene::ColorFormat::rgba8;
   glm::dvec4 background{1.0, 1.0, 1.0, 1.0};
   compare::Tolerance tolerance;        // against the stored reference
   compare::Tolerance truth_tolerance = truth_tolerance_default();  // against the ground truth (check --against truth)

@@ -358,10 +358,10 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
   read_edges(r, c);
   if (const toml::node* n = r.node("resolution")) {
     if (auto i = n->value_exact<int64_t>()) {
-      if (*i < 1 || *i > render::kMaxTargetSize) r.fail(n, "resolution", "expected 1..8192");
+      if (*i < 1 || *i > scene::kMaxTargetSize) r.fail(n, "resolution", "expected 1..8192");
       c.width = c.height = int(*i);
     } else {
-      const auto v = r.numbers_of(n, "resolution", 2, 1.0, double(render::kMaxTargetSize));
+      const auto v = r.numbers_of(n, "resolution", 2, 1.0, double(scene::kMaxTargetSize));
       if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1])) r.fail(n, "resolution", "expected integers");
       c.width = int(v[0]);
       c.height = int(v[1]);
@@ -374,7 +374,7 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
     }
     c.samples = int(*i);
   }
-  if (auto s = r.string("color_format", {"rgba8", "rgba16f", "rgba32f"})) c.color_format = render::parse_color_format(*s);
+  if (auto s = r.string("color_format", {"rgba8", "rgba16f", "rgba32f"})) c.color_format = scene::parse_color_format(*s);
   if (auto v = r.numbers("background", 3, 0.0, 1.0, 4)) {
     c.background = glm::dvec4((*v)[0], (*v)[1], (*v)[2], v->size() == 4 ? (*v)[3] : 1.0);
   }
@@ -461,7 +461,7 @@ std::map<std::string, std::string> CaseSpec::describe() const {
                Reader::fmt(edges.crease_angle_degrees) + " colour " + v3(edges.color);
   d["resolution"] = std::to_string(width) + "x" + std::to_string(height);
   d["samples"] = std::to_string(samples);
-  d["color_format"] = render::to_string(color_format);
+  d["color_format"] = scene::to_string(color_format);
   d["background"] = v3(glm::dvec3(background)) + " alpha " + Reader::fmt(background.w);
   d["tolerance"] = "threshold " + Reader::fmt(tolerance.threshold) + " max_fraction " +
                    Reader::fmt(tolerance.max_fraction) + " hard_max " + Reader::fmt(tolerance.hard_max) +

@@ -314,7 +314,7 @@ TruthRenderer::~TruthRenderer() = default;
 TruthRenderer::TruthRenderer(TruthRenderer&&) noexcept = default;
 TruthRenderer& TruthRenderer::operator=(TruthRenderer&&) noexcept = default;
 
-ImageF TruthRenderer::render(const render::Camera& camera, const lighting::Vec3& light, const Shader& shader,
+ImageF TruthRenderer::render(const scene::Camera& camera, const lighting::Vec3& light, const Shader& shader,
                              const TruthOptions& options) const {
   const ImageD exact = render_double(camera, light, shader, options);
   ImageF image(exact.width, exact.height, exact.channels);
@@ -322,7 +322,7 @@ ImageF TruthRenderer::render(const render::Camera& camera, const lighting::Vec3&
   return image;
 }
 
-ImageD TruthRenderer::render_double(const render::Camera& camera, const lighting::Vec3& light, const Shader& shader,
+ImageD TruthRenderer::render_double(const scene::Camera& camera, const lighting::Vec3& light, const Shader& shader,
                                     const TruthOptions& options) const {
   check_options(options);
   if (!shader) throw Error(ExitCode::internal, "truth renderer: render() called without a shader");

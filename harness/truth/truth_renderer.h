@@ -54,7 +54,7 @@
 #include <vector>
 
 #include "harness/image/image.h"
-#include "harness/render/camera.h"
+#include "harness/scene/camera.h"
 #include "lighting/vectors.h"
 #include "models/mesh.h"
 
@@ -163,10 +163,10 @@ class TruthRenderer {
   TruthRenderer& operator=(const TruthRenderer&) = delete;
 
   // An RGBA float image, row 0 at the top. `light`: unit, towards the light.
-  ImageF render(const render::Camera& camera, const lighting::Vec3& light, const Shader& shader,
+  ImageF render(const scene::Camera& camera, const lighting::Vec3& light, const Shader& shader,
                 const TruthOptions& options) const;
   // The same in double, as computed: for comparisons finer than float's 6e-8.
-  ImageD render_double(const render::Camera& camera, const lighting::Vec3& light, const Shader& shader,
+  ImageD render_double(const scene::Camera& camera, const lighting::Vec3& light, const Shader& shader,
                        const TruthOptions& options) const;
 
  private:

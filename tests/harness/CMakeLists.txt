@@ -1,11 +1,12 @@
-gooch_add_test_binary(harness
+gooch_add_test_binary(harness GL
   SOURCES
     gl/context_test.cpp
     render/render_target_test.cpp
     render/shader_source_test.cpp
     render/line_pass_test.cpp
-    image/image_io_test.cpp
-    cli/cli_test.cpp)
+    image_io/image_io_test.cpp
+    cli/cli_test.cpp
+  LIBS gooch_render gooch_image_io)
 target_compile_definitions(harness_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>")
 add_dependencies(harness_tests gooch)
 

@@ -1,4 +1,4 @@
-gooch_add_test_binary(lighting
+gooch_add_test_binary(lighting GL
   SOURCES
     phong_test.cpp
     lambert_test.cpp
@@ -11,4 +11,5 @@ gooch_add_test_binary(lighting
     metal_test.cpp
     phong_metal_test.cpp
     models_test.cpp
-    glsl_twins_test.cpp)
+    glsl_twins_test.cpp
+  LIBS gooch_render)

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/render/camera.h"
+#include "harness/scene/camera.h"
 #include "harness/render/gpu_mesh.h"
 #include "harness/render/lighting_binding.h"
 #include "harness/render/render_target.h"
@@ -122,16 +122,16 @@ struct SphereScene {
   SurfaceFrame frame;
   int size = 96;
   SphereScene() {
-    CameraSpec spec;
+    scene::CameraSpec spec;
     spec.orthographic = true;
-    frame.camera = fit_camera(mesh.bounds(), spec, 1.0);
-    frame.light_direction = paper_light_direction(frame.camera);
+    frame.camera = scene::fit_camera(mesh.bounds(), spec, 1.0);
+    frame.light_direction = scene::paper_light_direction(frame.camera);
   }
 };
 
 ImageF render(const SphereScene& scene, const GpuMesh& gpu, const Program& program, const AnyParams* params,
-              ColorFormat format) {
-  RenderTarget target({scene.size, scene.size, format, DepthFormat::d24, 1});
+              scene::ColorFormat format) {
+  RenderTarget target({scene.size, scene.size, format, scene::DepthFormat::d24, 1});
   target.bind_for_drawing();
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -140,7 +140,7 @@ ImageF render(const SphereScene& scene, const GpuMesh& gpu, const Program& progr
   } else {
     draw_surface(program, gpu, scene.frame);
   }
-  return format == ColorFormat::rgba8 ? to_float(target.read_8bit()) : target.read_float();
+  return format == scene::ColorFormat::rgba8 ? to_float(target.read_8bit()) : target.read_float();
 }
 
 bool interior(const ImageF& normals, int x, int y) {
@@ -158,13 +158,13 @@ TEST_F(GlLightingTwins, SphereThroughTheSurfacePassMatchesCpuAtEveryInteriorPixe
   const SphereScene scene;
   const GpuMesh gpu(scene.mesh);
   const Program normal_program = build_surface_program({"harness/render/shaders/normal_probe.glsl", false});
-  const ImageF normals = render(scene, gpu, normal_program, nullptr, ColorFormat::rgba32f);
+  const ImageF normals = render(scene, gpu, normal_program, nullptr, scene::ColorFormat::rgba32f);
   const Vec3 l = as_double(glm::vec3(scene.frame.light_direction));
   const Vec3 v = as_double(glm::vec3(-scene.frame.camera.gaze));
   int pixels = 0;
   for (const TwinCase& c : twin_cases()) {
     const Program program = build_model_program(c.params);
-    for (ColorFormat format : {ColorFormat::rgba32f, ColorFormat::rgba8}) {
+    for (scene::ColorFormat format : {scene::ColorFormat::rgba32f, scene::ColorFormat::rgba8}) {
       const ImageF image = render(scene, gpu, program, &c.params, format);
       WorstError worst;
       pixels = 0;
@@ -184,16 +184,16 @@ TEST_F(GlLightingTwins, SphereThroughTheSurfacePassMatchesCpuAtEveryInteriorPixe
       // its lights pass is stored rounded, its source is rounded to 8 bits
       // before blending and the blend's result is rounded again: 1.5/255.
       const bool blended = lighting::model_needs(c.params).highlight_pass;
-      const double bound = format == ColorFormat::rgba8 ? (blended ? 1.5 : 1.0) / 255.0 : 1e-5;
-      std::printf("[sphere %s] %-24s worst %.3g at %s\n", to_string(format), c.label.c_str(), worst.error,
+      const double bound = format == scene::ColorFormat::rgba8 ? (blended ? 1.5 : 1.0) / 255.0 : 1e-5;
+      std::printf("[sphere %s] %-24s worst %.3g at %s\n", scene::to_string(format), c.label.c_str(), worst.error,
                   worst.where.c_str());
-      EXPECT_LE(worst.error, bound) << c.label << " " << to_string(format) << " at " << worst.where;
+      EXPECT_LE(worst.error, bound) << c.label << " " << scene::to_string(format) << " at " << worst.where;
     }
   }
-  // fit_camera frames the bounding sphere of the bounding box (radius
+  // scene::fit_camera frames the bounding sphere of the bounding box (radius
   // sqrt(3) for the unit sphere) with a margin: the disc's radius in pixels
   // is size/2 / (margin*sqrt(3)); interior pixels lose about two rings.
-  const double disc = scene.size / 2.0 / (CameraSpec{}.margin * std::sqrt(3.0));
+  const double disc = scene.size / 2.0 / (scene::CameraSpec{}.margin * std::sqrt(3.0));
   EXPECT_GT(pixels, 0.9 * std::numbers::pi * (disc - 2.0) * (disc - 2.0));
 }
 
@@ -220,7 +220,7 @@ TEST_F(GlLightingTwins, PerVertexPassGivesTheCpuValueOnConstantNormalQuads) {
       quad.normals.assign(4, glm::vec3(n));
       const GpuMesh gpu(quad);
       frame.light_direction = light;
-      RenderTarget target({8, 8, ColorFormat::rgba32f, DepthFormat::d24, 1});
+      RenderTarget target({8, 8, scene::ColorFormat::rgba32f, scene::DepthFormat::d24, 1});
       target.bind_for_drawing();
       glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -249,8 +249,8 @@ TEST_F(GlLightingTwins, TwoLightPerVertexErrorIsMeasurableAndWithinTheTessellati
   const AnyParams per_pixel = p;
   p.per_vertex = true;
   const AnyParams per_vertex = p;
-  const ImageF a = render(scene, gpu, build_model_program(per_pixel), &per_pixel, ColorFormat::rgba32f);
-  const ImageF b = render(scene, gpu, build_model_program(per_vertex), &per_vertex, ColorFormat::rgba32f);
+  const ImageF a = render(scene, gpu, build_model_program(per_pixel), &per_pixel, scene::ColorFormat::rgba32f);
+  const ImageF b = render(scene, gpu, build_model_program(per_vertex), &per_vertex, scene::ColorFormat::rgba32f);
   double worst = 0.0;
   for (int y = 0; y < scene.size; ++y) {
     for (int x = 0; x < scene.size; ++x) {
@@ -286,17 +286,17 @@ TEST_F(GlLightingTwins, LeavingOutTheFaceNormalFallbackChangesNoPixelWhereNormal
   two.per_vertex = true;
   const std::vector<AnyParams> models{lighting::GoochParams{}, lighting::PhongParams{}, AnyParams(two)};
   for (bool orthographic : {true, false}) {
-    CameraSpec spec;
+    scene::CameraSpec spec;
     spec.orthographic = orthographic;
-    scene.frame.camera = fit_camera(scene.mesh.bounds(), spec, 1.0);
-    scene.frame.light_direction = paper_light_direction(scene.frame.camera);
+    scene.frame.camera = scene::fit_camera(scene.mesh.bounds(), spec, 1.0);
+    scene.frame.light_direction = scene::paper_light_direction(scene.frame.camera);
     for (const AnyParams& params : models) {
       const std::string label =
           std::string(lighting::model_name(params)) + (orthographic ? ", orthographic" : ", perspective");
       const ImageF with = render(scene, gpu, build_model_program(params, {.face_normal_fallback = true}), &params,
-                                 ColorFormat::rgba32f);
+                                 scene::ColorFormat::rgba32f);
       const ImageF without = render(scene, gpu, build_model_program(params, {.face_normal_fallback = false}), &params,
-                                    ColorFormat::rgba32f);
+                                    scene::ColorFormat::rgba32f);
       ASSERT_EQ(with.pixels.size(), without.pixels.size());
       std::size_t differ = 0, covered = 0;
       double worst = 0.0;

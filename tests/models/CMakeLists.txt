@@ -1,4 +1,4 @@
-gooch_add_test_binary(models
+gooch_add_test_binary(models NO_GL NO_OIIO
   SOURCES
     mesh_test.cpp
     procedural_test.cpp

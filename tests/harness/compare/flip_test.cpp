@@ -11,9 +11,9 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
-#include "harness/core/error.h"
 
 namespace gooch::compare {
 namespace {
@@ -196,7 +196,7 @@ TEST(Flip, KernelSizesFollowThePaper) {
 }
 
 TEST(Flip, SizesThatDifferThrow) {
-  EXPECT_THROW(flip_error_map(filled(4, 4, 0, 0, 0), filled(5, 4, 0, 0, 0)), Error);
+  EXPECT_THROW(flip_error_map(filled(4, 4, 0, 0, 0), filled(5, 4, 0, 0, 0)), std::invalid_argument);
 }
 
 TEST(Flip, WeightedPercentileWeighsValuesByTheirSize) {

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace gooch::compare {
 namespace {
@@ -40,7 +42,7 @@ TEST(ImageCompare, IdenticalImagesPass) {
   EXPECT_EQ(r.max_error, 0.0);
   EXPECT_TRUE(std::isinf(r.psnr) && r.psnr > 0);
   EXPECT_EQ(r.count_over, 0u);
-  EXPECT_EQ(judge(r, Tolerance{}), Status::pass);
+  EXPECT_EQ(judge(r, Tolerance{}), Verdict::pass);
 }
 
 TEST(ImageCompare, OnePixelShiftOfALinePassesWithRadiusOneOnly) {
@@ -50,7 +52,7 @@ TEST(ImageCompare, OnePixelShiftOfALinePassesWithRadiusOneOnly) {
   // Columns 5 and 6 differ on every row: 2 * 8 pixels.
   EXPECT_EQ(r0.count_over, 16u);
   EXPECT_EQ(r0.count_fail, 16u);
-  EXPECT_EQ(judge(r0, strict), Status::fail);
+  EXPECT_EQ(judge(r0, strict), Verdict::fail);
 
   Tolerance shifted;
   shifted.shift_radius = 1;
@@ -58,12 +60,12 @@ TEST(ImageCompare, OnePixelShiftOfALinePassesWithRadiusOneOnly) {
   EXPECT_EQ(r1.count_over, 16u);  // still counted before the shift test
   EXPECT_EQ(r1.count_fail, 0u);
   EXPECT_EQ(r1.max_fail_error, 0.0);
-  EXPECT_EQ(judge(r1, shifted), Status::pass);
+  EXPECT_EQ(judge(r1, shifted), Verdict::pass);
 
   // A shift of two columns is out of reach of radius 1.
   const CompareResults r2 = compare_images(a, black_line(16, 8, 7), shifted);
   EXPECT_EQ(r2.count_fail, 16u);
-  EXPECT_EQ(judge(r2, shifted), Status::fail);
+  EXPECT_EQ(judge(r2, shifted), Verdict::fail);
 }
 
 TEST(ImageCompare, ShiftTestRunsInBothDirections) {
@@ -75,7 +77,7 @@ TEST(ImageCompare, ShiftTestRunsInBothDirections) {
   t.shift_radius = 1;
   const CompareResults r = compare_images(a, b, t);
   EXPECT_EQ(r.count_fail, 8u);
-  EXPECT_EQ(judge(r, t), Status::fail);
+  EXPECT_EQ(judge(r, t), Verdict::fail);
   // And the other way round: a line appearing in b.
   EXPECT_EQ(compare_images(b, a, t).count_fail, 8u);
 }
@@ -92,12 +94,12 @@ TEST(ImageCompare, ChangedRegionLargerThanAllowedFractionFails) {
   EXPECT_EQ(r.count_fail, 12u);
   EXPECT_DOUBLE_EQ(r.fraction_over, 0.12);
   std::string why;
-  EXPECT_EQ(judge(r, t, &why), Status::fail);
+  EXPECT_EQ(judge(r, t, &why), Verdict::fail);
   EXPECT_NE(why.find("max_fraction"), std::string::npos) << why;
   t.max_fraction = 0.12;
-  EXPECT_EQ(judge(r, t), Status::pass);
+  EXPECT_EQ(judge(r, t), Verdict::pass);
   t.warn_fraction = 0.05;
-  EXPECT_EQ(judge(r, t), Status::warn);
+  EXPECT_EQ(judge(r, t), Verdict::warn);
 }
 
 TEST(ImageCompare, SinglePixelOverHardMaximumFails) {
@@ -111,10 +113,10 @@ TEST(ImageCompare, SinglePixelOverHardMaximumFails) {
   EXPECT_EQ(r.count_fail, 1u);
   EXPECT_NEAR(r.max_fail_error, 0.7, 1e-6);
   std::string why;
-  EXPECT_EQ(judge(r, t, &why), Status::fail);
+  EXPECT_EQ(judge(r, t, &why), Verdict::fail);
   EXPECT_NE(why.find("hard_max"), std::string::npos) << why;
   t.hard_max = 0.75;
-  EXPECT_EQ(judge(r, t), Status::pass);
+  EXPECT_EQ(judge(r, t), Verdict::pass);
 }
 
 TEST(ImageCompare, DifferentSizesFailWithAClearMessage) {
@@ -122,7 +124,7 @@ TEST(ImageCompare, DifferentSizesFailWithAClearMessage) {
   EXPECT_TRUE(r.size_mismatch);
   EXPECT_EQ(r.message, "actual 512x512 vs reference 256x256");
   std::string why;
-  EXPECT_EQ(judge(r, Tolerance{}, &why), Status::fail);
+  EXPECT_EQ(judge(r, Tolerance{}, &why), Verdict::fail);
   EXPECT_EQ(why, r.message);
 }
 
@@ -170,9 +172,9 @@ TEST(ImageCompare, NanCountsAsMaximalDifference) {
   const CompareResults r = compare_images(b, a, t);
   EXPECT_TRUE(std::isinf(r.max_error));
   EXPECT_EQ(r.count_fail, 1u);
-  EXPECT_EQ(judge(r, t), Status::fail);
+  EXPECT_EQ(judge(r, t), Verdict::fail);
   // NaN in both images at the same place is still a failure.
-  EXPECT_EQ(judge(compare_images(b, b, t), t), Status::fail);
+  EXPECT_EQ(judge(compare_images(b, b, t), t), Verdict::fail);
 }
 
 TEST(ImageCompare, DifferenceImageAndMask) {
@@ -192,6 +194,33 @@ TEST(ImageCompare, DifferenceImageAndMask) {
   EXPECT_FLOAT_EQ(mask.at(6, 1, 0), 1.0f);  // fails: red
   EXPECT_FLOAT_EQ(mask.at(6, 1, 1), 0.0f);
   EXPECT_FLOAT_EQ(mask.at(0, 0, 0), 0.0f);  // same: black
+}
+
+// The library's own errors: misuse is std::invalid_argument naming both sizes
+// (no exit codes); a size mismatch in compare_images is a result, not a throw.
+TEST(ImageCompare, SizeMismatchIsAResultOrAnInvalidArgumentNamingBothSizes) {
+  const ImageF a = filled(4, 3, 0, 0, 0), b = filled(5, 3, 0, 0, 0);
+  const CompareResults r = compare_images(a, b, Tolerance{});
+  EXPECT_TRUE(r.size_mismatch);
+  EXPECT_EQ(r.message, "actual 4x3 vs reference 5x3");
+  std::string why;
+  EXPECT_EQ(judge(r, Tolerance{}, &why), Verdict::fail);
+  EXPECT_EQ(why, r.message);
+  try {
+    difference_image(a, b);
+    ADD_FAILURE() << "difference_image of 4x3 and 5x3 did not throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("4x3 vs reference 5x3"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(error_mask(a, b, Tolerance{}), std::invalid_argument);
+}
+
+TEST(ImageCompare, VerdictsAreOrderedBySeverityAndNamed) {
+  EXPECT_LT(Verdict::pass, Verdict::warn);
+  EXPECT_LT(Verdict::warn, Verdict::fail);
+  EXPECT_STREQ(to_string(Verdict::pass), "pass");
+  EXPECT_STREQ(to_string(Verdict::warn), "warn");
+  EXPECT_STREQ(to_string(Verdict::fail), "fail");
 }
 
 // Throughput of the numeric comparison, printed for the record (no timing

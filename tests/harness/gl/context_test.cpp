@@ -35,7 +35,7 @@ TEST_P(GlContextTest, CreatesCoreProfileWithStrings) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, GlContextTest, ::testing::Values("egl-device", "egl-surfaceless", "osmesa"),
+INSTANTIATE_TEST_SUITE_P(GlBackends, GlContextTest, ::testing::Values("egl-device", "egl-surfaceless", "osmesa"),
                          [](const auto& param_info) {
                            std::string s = param_info.param;
                            for (char& c : s) c = c == '-' ? '_' : c;

@@ -23,7 +23,7 @@ constexpr int kSize = 128;
 class GlLinePass : public testing::GlTest, public ::testing::WithParamInterface<int> {};
 
 // Pixel (column, row in the top-left-origin readback) of a world point.
-glm::dvec2 to_pixel(const Camera& camera, const glm::dvec3& p) {
+glm::dvec2 to_pixel(const scene::Camera& camera, const glm::dvec3& p) {
   const glm::dvec4 clip = camera.projection * camera.view * glm::dvec4(p, 1.0);
   const glm::dvec2 ndc = glm::dvec2(clip) / clip.w;
   return {(ndc.x * 0.5 + 0.5) * kSize, kSize - (ndc.y * 0.5 + 0.5) * kSize};
@@ -35,9 +35,9 @@ int value_at(const Image8& img, const glm::dvec2& px) {
 
 // A light grey surface (Lambert with ka = 1 keeps it >= kd = 0.8) on white,
 // then the given lines.
-Image8 render(const models::Mesh* mesh, const models::EdgeSegments& lines, const Camera& camera, int samples,
+Image8 render(const models::Mesh* mesh, const models::EdgeSegments& lines, const scene::Camera& camera, int samples,
               const LineStyle& style) {
-  const TargetSpec spec{kSize, kSize, ColorFormat::rgba8, DepthFormat::d24, samples};
+  const scene::TargetSpec spec{kSize, kSize, scene::ColorFormat::rgba8, scene::DepthFormat::d24, samples};
   RenderTarget target(spec);
   target.bind_for_drawing();
   glClearColor(1, 1, 1, 1);
@@ -52,7 +52,7 @@ Image8 render(const models::Mesh* mesh, const models::EdgeSegments& lines, const
     set_params(program, "lambert", p);
     SurfaceFrame frame;
     frame.camera = camera;
-    frame.light_direction = paper_light_direction(camera);
+    frame.light_direction = scene::paper_light_direction(camera);
     draw_surface(program, gpu, frame);
   }
   LinePass pass;
@@ -60,15 +60,15 @@ Image8 render(const models::Mesh* mesh, const models::EdgeSegments& lines, const
   return target.read_8bit();
 }
 
-Camera front_camera(bool orthographic, glm::dvec3 direction = {0.0, 0.0, -1.0}) {
-  CameraSpec spec;
+scene::Camera front_camera(bool orthographic, glm::dvec3 direction = {0.0, 0.0, -1.0}) {
+  scene::CameraSpec spec;
   spec.orthographic = orthographic;
   spec.view_direction = direction;
-  return fit_camera(models::Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)}, spec, 1.0);
+  return scene::fit_camera(models::Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)}, spec, 1.0);
 }
 
 TEST_P(GlLinePass, MeasuredWidthMatchesTheRequestedWidth) {
-  const Camera camera = front_camera(true);
+  const scene::Camera camera = front_camera(true);
   for (float width : {1.5f, 3.0f, 6.0f}) {
     SCOPED_TRACE(width);
     models::EdgeSegments lines;
@@ -92,7 +92,7 @@ TEST_P(GlLinePass, MeasuredWidthMatchesTheRequestedWidth) {
 TEST_P(GlLinePass, HiddenBackEdgesOfACubeAreAbsent) {
   const models::Mesh cube = models::cube(1);
   const models::EdgeClassification edges = models::classify_edges(cube);
-  const Camera camera = front_camera(false, glm::normalize(glm::dvec3(-1.0, -0.8, -0.6)));
+  const scene::Camera camera = front_camera(false, glm::normalize(glm::dvec3(-1.0, -0.8, -0.6)));
   // Every crease, hidden or not: only the depth test may remove the far ones.
   models::EdgeSegments lines;
   for (std::uint32_t i : edges.crease_edges) {
@@ -143,7 +143,7 @@ TEST_P(GlLinePass, LineOnItsOwnSurfaceHasNoZFightingGaps) {
   // The subdivided cube's front face has interior grid lines exactly in its
   // plane; seen obliquely, depth varies along them.
   const models::Mesh cube = models::cube(2);
-  const Camera camera = front_camera(false, glm::normalize(glm::dvec3(-0.35, -0.25, -1.0)));
+  const scene::Camera camera = front_camera(false, glm::normalize(glm::dvec3(-0.35, -0.25, -1.0)));
   models::EdgeSegments lines;
   lines.creases.push_back({{-1.0f, 0.0f, 1.0f}, {1.0f, 0.0f, 1.0f}});
   lines.creases.push_back({{0.0f, -1.0f, 1.0f}, {0.0f, 1.0f, 1.0f}});
@@ -162,7 +162,7 @@ TEST_P(GlLinePass, SilhouetteKeepsItsFullWidthOverTheSurface) {
   // surface that is nearer than the silhouette edge and must still show.
   const models::Mesh sphere = models::uv_sphere(64, 32);
   const models::EdgeClassification edges = models::classify_edges(sphere);
-  const Camera camera = front_camera(true);
+  const scene::Camera camera = front_camera(true);
   models::ViewPoint view;
   view.orthographic = true;
   view.direction = camera.gaze;

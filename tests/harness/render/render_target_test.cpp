@@ -18,7 +18,7 @@ using namespace gooch::gl;
 class GlRenderTarget : public testing::GlTest {};
 
 TEST_F(GlRenderTarget, ClearColourReadsBackExactlyAtRgba8) {
-  RenderTarget t({7, 5, ColorFormat::rgba8, DepthFormat::none, 1});
+  RenderTarget t({7, 5, scene::ColorFormat::rgba8, scene::DepthFormat::none, 1});
   t.bind_for_drawing();
   // k/255 values survive UNORM8 exactly.
   glClearColor(51.0f / 255.0f, 102.0f / 255.0f, 204.0f / 255.0f, 1.0f);
@@ -37,7 +37,7 @@ TEST_F(GlRenderTarget, ClearColourReadsBackExactlyAtRgba8) {
 }
 
 TEST_F(GlRenderTarget, ClearColourReadsBackExactlyAtRgba32f) {
-  RenderTarget t({3, 3, ColorFormat::rgba32f, DepthFormat::d32f, 1});
+  RenderTarget t({3, 3, scene::ColorFormat::rgba32f, scene::DepthFormat::d32f, 1});
   t.bind_for_drawing();
   const float c[4] = {0.123456789f, -2.5f, 1e6f, 0.75f};  // float targets are unclamped
   glClearColor(c[0], c[1], c[2], c[3]);
@@ -47,7 +47,7 @@ TEST_F(GlRenderTarget, ClearColourReadsBackExactlyAtRgba32f) {
 }
 
 TEST_F(GlRenderTarget, ReadbackHasATopLeftOrigin) {
-  RenderTarget t({4, 4, ColorFormat::rgba8, DepthFormat::none, 1});
+  RenderTarget t({4, 4, scene::ColorFormat::rgba8, scene::DepthFormat::none, 1});
   t.bind_for_drawing();
   glClearColor(0, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT);
@@ -64,12 +64,12 @@ TEST_F(GlRenderTarget, ReadbackHasATopLeftOrigin) {
 // Renders a Lambert sphere; used for MSAA and cross-backend checks.
 Image8 render_sphere(int size, int samples) {
   const models::Mesh sphere = models::uv_sphere(48, 24);
-  RenderTarget target({size, size, ColorFormat::rgba8, DepthFormat::d24, samples});
+  RenderTarget target({size, size, scene::ColorFormat::rgba8, scene::DepthFormat::d24, samples});
   GpuMesh mesh(sphere);
   const Program program = build_surface_program({"lighting/lambert.glsl", false});
   SurfaceFrame frame;
-  frame.camera = fit_camera(sphere.bounds(), {}, 1.0);
-  frame.light_direction = paper_light_direction(frame.camera);
+  frame.camera = scene::fit_camera(sphere.bounds(), {}, 1.0);
+  frame.light_direction = scene::paper_light_direction(frame.camera);
   target.bind_for_drawing();
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -100,19 +100,19 @@ TEST_F(GlRenderTarget, MsaaEdgesHaveIntermediateCoverageAndSingleSampleNone) {
 
 TEST_F(GlRenderTarget, SampleCountAboveMaxIsAClearError) {
   try {
-    RenderTarget t({8, 8, ColorFormat::rgba8, DepthFormat::d24, 8});
+    RenderTarget t({8, 8, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 8});
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::unsupported);
     EXPECT_NE(std::string(e.what()).find("sample count 8"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(RenderTarget({8, 8, ColorFormat::rgba8, DepthFormat::d24, 3}), Error);
+  EXPECT_THROW(RenderTarget({8, 8, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 3}), Error);
 }
 
 TEST_F(GlRenderTarget, ImpossibleSizesAreClearErrors) {
   for (auto [w, h] : {std::pair{0, 8}, std::pair{8, -1}, std::pair{8193, 8}, std::pair{100000, 100000}}) {
     try {
-      RenderTarget t({w, h, ColorFormat::rgba8, DepthFormat::d24, 1});
+      RenderTarget t({w, h, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 1});
       FAIL() << w << "x" << h;
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ExitCode::unsupported);
@@ -122,7 +122,7 @@ TEST_F(GlRenderTarget, ImpossibleSizesAreClearErrors) {
 }
 
 TEST_F(GlRenderTarget, OneByOneAndFourSamplesWork) {
-  RenderTarget t({1, 1, ColorFormat::rgba16f, DepthFormat::d24, 4});
+  RenderTarget t({1, 1, scene::ColorFormat::rgba16f, scene::DepthFormat::d24, 4});
   t.bind_for_drawing();
   glClearColor(0.5f, 0.25f, 0.125f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -1,5 +1,5 @@
 find_package(pugixml REQUIRED)  # the tests parse the XML and XHTML they check
-gooch_add_test_binary(report
+gooch_add_test_binary(report NO_GL NO_OIIO
   SOURCES
     json_results_test.cpp
     junit_test.cpp

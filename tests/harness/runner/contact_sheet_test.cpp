@@ -4,7 +4,7 @@
 // (the ink adds up), and none may touch the sheet's edge or cross between cells.
 #include <gtest/gtest.h>
 
-#include "harness/image/image_backend.h"
+#include "harness/image_io/image_backend.h"
 #include "harness/runner/contact_sheet.h"
 
 namespace gooch::runner {

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <thread>
 
-#include "harness/image/image_io.h"
+#include "harness/image_io/image_io.h"
 #include "harness/report/json_results.h"
 #include "harness/runner/case_hash.h"
 #include "harness/runner/suite_runner.h"

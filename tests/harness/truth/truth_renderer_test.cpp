@@ -26,7 +26,7 @@ const models::Bounds unit_sphere_bounds{glm::vec3(-0.57735027f), glm::vec3(0.577
 struct TestRay {
   glm::dvec3 near_point, far_point;
 };
-TestRay pixel_centre_ray(const render::Camera& camera, int width, int height, int x, int y) {
+TestRay pixel_centre_ray(const scene::Camera& camera, int width, int height, int x, int y) {
   const glm::dmat4 unproject = glm::inverse(camera.projection * camera.view);
   const double nx = (2.0 * x + 1.0) / width - 1.0, ny = 1.0 - (2.0 * y + 1.0) / height;
   const glm::dvec4 a = unproject * glm::dvec4(nx, ny, -1.0, 1.0), b = unproject * glm::dvec4(nx, ny, 1.0, 1.0);
@@ -55,7 +55,7 @@ Shader lambert_shader(const lighting::LambertParams& p) {
 
 // Checks every pixel centre of an analytic-sphere render against the sphere
 // intersected and shaded here.
-void expect_sphere_matches_lambert(const render::Camera& camera, const glm::dmat4& model, const glm::dvec3& centre,
+void expect_sphere_matches_lambert(const scene::Camera& camera, const glm::dmat4& model, const glm::dvec3& centre,
                                    double radius) {
   const int width = 48, height = 40;
   TruthScene scene;
@@ -63,7 +63,7 @@ void expect_sphere_matches_lambert(const render::Camera& camera, const glm::dmat
   scene.sphere = AnalyticSphere{};
   const TruthRenderer renderer(scene);
   const lighting::LambertParams params{lighting::Color(0.8, 0.6, 0.4), 0.15};
-  const lighting::Vec3 light = render::paper_light_direction(camera);
+  const lighting::Vec3 light = scene::paper_light_direction(camera);
   TruthOptions options;
   options.width = width;
   options.height = height;
@@ -93,16 +93,16 @@ void expect_sphere_matches_lambert(const render::Camera& camera, const glm::dmat
 }
 
 TEST(TruthSphere, AnalyticSphereMatchesLambertAtPixelCentresPerspective) {
-  render::CameraSpec spec;
+  scene::CameraSpec spec;
   spec.view_direction = glm::dvec3(-0.3, -0.2, -1.0);
-  const render::Camera camera = render::fit_camera(unit_sphere_bounds, spec, 48.0 / 40.0);
+  const scene::Camera camera = scene::fit_camera(unit_sphere_bounds, spec, 48.0 / 40.0);
   expect_sphere_matches_lambert(camera, glm::dmat4(1.0), glm::dvec3(0.0), 1.0);
 }
 
 TEST(TruthSphere, AnalyticSphereMatchesLambertAtPixelCentresOrthographicWithModelMatrix) {
-  render::CameraSpec spec;
+  scene::CameraSpec spec;
   spec.orthographic = true;
-  const render::Camera camera = render::fit_camera(unit_sphere_bounds, spec, 48.0 / 40.0);
+  const scene::Camera camera = scene::fit_camera(unit_sphere_bounds, spec, 48.0 / 40.0);
   // The model matrix applies to the sphere: a uniformly scaled, moved sphere.
   const glm::dvec3 centre(0.2, -0.1, 0.05);
   const glm::dmat4 model = glm::scale(glm::translate(glm::dmat4(1.0), centre), glm::dvec3(0.7));
@@ -111,10 +111,10 @@ TEST(TruthSphere, AnalyticSphereMatchesLambertAtPixelCentresOrthographicWithMode
 
 TEST(TruthSphere, TessellatedSphereConvergesToAnalyticSphere) {
   const int size = 64;
-  render::CameraSpec spec;
+  scene::CameraSpec spec;
   spec.view_direction = glm::dvec3(-0.2, 0.5, -1.0);  // off the poles, so fans and bands both show
-  const render::Camera camera = render::fit_camera(unit_sphere_bounds, spec, 1.0);
-  const lighting::Vec3 light = render::paper_light_direction(camera);
+  const scene::Camera camera = scene::fit_camera(unit_sphere_bounds, spec, 1.0);
+  const lighting::Vec3 light = scene::paper_light_direction(camera);
   const Shader shader = lambert_shader(lighting::LambertParams{});
   TruthOptions options;
   options.width = options.height = size;
@@ -165,8 +165,8 @@ TEST(TruthSphere, TessellatedSphereConvergesToAnalyticSphere) {
 
 // An orthographic camera whose world units are pixels: world (X, Y) lands at
 // pixel position (X, -Y), so segments can be placed on exact pixel positions.
-render::Camera pixel_camera(int width, int height) {
-  render::Camera c;
+scene::Camera pixel_camera(int width, int height) {
+  scene::Camera c;
   c.orthographic = true;
   c.eye = glm::dvec3(0.0, 0.0, 10.0);
   c.gaze = glm::dvec3(0.0, 0.0, -1.0);
@@ -354,7 +354,7 @@ TEST(TruthLineCoverage, SupersamplingGivesFractionalCoverageAtEdges) {
 
 TEST(TruthLineCoverage, SegmentsAreClippedAtTheNearPlane) {
   const int width = 64, height = 48;
-  render::Camera camera;
+  scene::Camera camera;
   camera.eye = glm::dvec3(0.0, 0.0, 5.0);
   camera.gaze = glm::dvec3(0.0, 0.0, -1.0);
   camera.near_plane = 0.5;
@@ -400,7 +400,7 @@ TEST(TruthMesh, NormalMatrixAndFaceNormalFallback) {
   options.width = options.height = size;
   options.spp = 1;
   options.background = glm::dvec4(0.0);
-  const render::Camera camera = pixel_camera(size, size);
+  const scene::Camera camera = pixel_camera(size, size);
 
   // Tilted vertex normals under a non-uniform scale diag(1/2, 1, 1): the world
   // normal is its inverse transpose diag(2, 1, 1) times n, renormalised.
@@ -430,7 +430,7 @@ TEST(TruthMesh, NormalMatrixAndFaceNormalFallback) {
 TEST(TruthSampling, JitteredRenderIsTheSameForAnyThreadCount) {
   TruthScene scene;
   scene.sphere = AnalyticSphere{};
-  const render::Camera camera = render::fit_camera(unit_sphere_bounds, render::CameraSpec{}, 1.0);
+  const scene::Camera camera = scene::fit_camera(unit_sphere_bounds, scene::CameraSpec{}, 1.0);
   const Shader shader = lambert_shader(lighting::LambertParams{});
   TruthOptions options;
   options.width = options.height = 24;
@@ -438,12 +438,12 @@ TEST(TruthSampling, JitteredRenderIsTheSameForAnyThreadCount) {
   options.jitter = true;
   options.threads = 1;
   const TruthRenderer renderer(scene);
-  const ImageF one = renderer.render(camera, render::paper_light_direction(camera), shader, options);
+  const ImageF one = renderer.render(camera, scene::paper_light_direction(camera), shader, options);
   options.threads = 3;
-  const ImageF three = renderer.render(camera, render::paper_light_direction(camera), shader, options);
+  const ImageF three = renderer.render(camera, scene::paper_light_direction(camera), shader, options);
   EXPECT_EQ(one.pixels, three.pixels);
   options.jitter = false;
-  const ImageF regular = renderer.render(camera, render::paper_light_direction(camera), shader, options);
+  const ImageF regular = renderer.render(camera, scene::paper_light_direction(camera), shader, options);
   EXPECT_NE(one.pixels, regular.pixels);  // the jitter moved samples across the silhouette
 }
 
@@ -451,7 +451,7 @@ TEST(TruthSampling, InvalidInputIsReportedWithTheField) {
   TruthScene scene;
   scene.sphere = AnalyticSphere{};
   const TruthRenderer renderer(scene);
-  const render::Camera camera = render::fit_camera(unit_sphere_bounds, render::CameraSpec{}, 1.0);
+  const scene::Camera camera = scene::fit_camera(unit_sphere_bounds, scene::CameraSpec{}, 1.0);
   TruthOptions options;
   options.width = options.height = 8;
   options.spp = 3;

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "harness/image/image.h"
-#include "harness/image/image_io.h"
+#include "harness/image_io/image_io.h"
 
 namespace gooch {
 

@@ -1,6 +1,6 @@
 // The OpenImageIO side of image_backend.h: built as the module
 // libgooch_oiio.so, opened at run time by image_io.cpp.
-#include "harness/image/image_backend.h"
+#include "harness/image_io/image_backend.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

@@ -7,7 +7,7 @@
 
 #include "models/mesh.h"
 
-namespace gooch::render {
+namespace gooch::scene {
 
 struct CameraSpec {
   glm::dvec3 view_direction{0.0, 0.0, -1.0};  // the gaze, from the eye towards the model
@@ -50,4 +50,4 @@ Camera with_reversed_depth(Camera camera);
 // perpendicular to the gaze.
 glm::dvec3 paper_light_direction(const Camera& camera);
 
-}  // namespace gooch::render
+}  // namespace gooch::scene

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "harness/core/error.h"
-#include "harness/image/image_io.h"
+#include "harness/image_io/image_io.h"
 
 namespace gooch {
 namespace {

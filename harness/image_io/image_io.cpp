@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "harness/core/error.h"
-#include "harness/image/image_backend.h"
+#include "harness/image_io/image_backend.h"
 
 namespace gooch {
 

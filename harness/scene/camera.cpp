@@ -1,4 +1,4 @@
-#include "harness/render/camera.h"
+#include "harness/scene/camera.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "harness/core/error.h"
 #include "lighting/vectors.h"
 
-namespace gooch::render {
+namespace gooch::scene {
 
 Camera fit_camera(const models::Bounds& bounds, const CameraSpec& spec, double aspect, double radius_override) {
   Camera c;
@@ -52,4 +52,4 @@ Camera with_reversed_depth(Camera camera) {
 
 glm::dvec3 paper_light_direction(const Camera& camera) { return glm::normalize(camera.right + camera.up); }
 
-}  // namespace gooch::render
+}  // namespace gooch::scene

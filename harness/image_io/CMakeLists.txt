@@ -1,0 +1,14 @@
+# Image files (image_io.h). OpenImageIO is linked only into the module
+# libgooch_oiio.so, which image_io.cpp opens on first use: see
+# image_backend.h for why (0.35 s of start-up otherwise).
+add_library(gooch_image_io STATIC image_io.cpp)
+gooch_target_defaults(gooch_image_io)
+target_link_libraries(gooch_image_io PUBLIC gooch_image gooch_core PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
+target_compile_definitions(gooch_image_io PRIVATE GOOCH_MODULE_DIR="${PROJECT_BINARY_DIR}")
+
+add_library(gooch_oiio MODULE oiio_module.cpp ../image/image.cpp ../core/error.cpp)
+target_link_libraries(gooch_oiio PRIVATE gooch_flags PkgConfig::OpenImageIO)
+set_target_properties(gooch_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
+# Whatever links gooch_image_io needs the module at run time: build it first.
+add_dependencies(gooch_image_io gooch_oiio)

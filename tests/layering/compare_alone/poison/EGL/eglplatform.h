@@ -1,0 +1,2 @@
+// Poisoned: the comparison library must build without this header (tests/layering/CMakeLists.txt).
+#error "gooch_compare includes <EGL/eglplatform.h>: it must know nothing of GL, EGL or OpenImageIO"
