@@ -3,12 +3,12 @@
 // comparison figures, with an index.html of captions and parameters.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 
 #include "harness/cli/commands.h"
 #include "harness/core/error.h"
+#include "harness/core/files.h"
 #include "harness/image_io/image_backend.h"
 #include "harness/image_io/image_io.h"
 #include "harness/report/html_report.h"
@@ -87,9 +87,7 @@ Run add_figures_command(CLI::App& app) {
       html += "</details>\n";
     }
     html += "</body></html>\n";
-    std::ofstream index(out / "index.html");
-    index << html;
-    if (!index) throw Error(ExitCode::output, (out / "index.html").string() + ": cannot write");
+    write_text_atomically(out / "index.html", html);
     std::printf("figures: %s (%zu sheets, %zu cases)\n", (out / "index.html").string().c_str(), s.figures.size(),
                 images.size());
     return 0;

@@ -3,6 +3,7 @@
 // (SIGGRAPH 98), headless, and diffs the renders against references.
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -37,6 +38,10 @@ void use_project_shader_cache() {
 
 int main(int argc, char** argv) {
   using namespace gooch;
+  // Under a file-size limit (ulimit -f) a write past it would kill the
+  // process with SIGXFSZ; ignored, the write fails with EFBIG and the atomic
+  // writer reports it (exit 7) and leaves the old file in place.
+  std::signal(SIGXFSZ, SIG_IGN);
   use_project_shader_cache();
   CLI::App app{"gooch: the SIGGRAPH 98 non-photorealistic lighting models, rendered headless and checked"};
   app.require_subcommand(1);

@@ -1,15 +1,105 @@
 #pragma once
-// Small file helpers shared by every writer of text output.
+// The one place gooch writes a file and the one place it opens an input file.
+//
+// Writing (write_file_atomically): every output of every command (images,
+// reports, references, provenance, state) goes through it, so a full disk,
+// a file-size limit or an I/O error is an error (ExitCode::output, naming the
+// file and the OS's reason) and never a short or empty file reported as
+// written. Images are encoded into memory first (image_io.h) and handed over
+// as bytes.
+//
+// Reading (read_input_file, check_input_file): every input file (suite,
+// mesh, reference and other images, results.json, incremental state) is
+// opened without blocking and must be a regular file of bounded size, so a
+// FIFO, /dev/zero, a socket or a directory given as an input is refused at
+// once instead of hanging the command or reading until memory runs out.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace gooch {
 
-// Writes `text` to a temporary file beside `path`, then renames it over
-// `path`: a reader never sees half a file, and an interrupted write leaves
-// the old one. Throws gooch::Error(ExitCode::output) naming the file.
-void write_text_atomically(const std::filesystem::path& path, const std::string& text);
+// ---- Writing ----------------------------------------------------------------
+
+// Replaces `path` with `bytes`, atomically and durably:
+//   1. the first write into a folder in this process removes the stale
+//      temporaries that killed gooch processes left there
+//      (remove_stale_temporaries);
+//   2. the bytes go to a new temporary beside the target,
+//      `.<name>.tmp-<pid>-<n>` (created exclusively, never through a link,
+//      and flock'ed while it is written so that no other process takes it for
+//      stale), every write() checked and short writes continued;
+//   3. fsync, then close, each checked;
+//   4. rename over the target (a reader sees the old file or the new one,
+//      never a part), then fsync the folder so the rename itself survives a
+//      crash.
+// A target that already holds exactly these bytes is left as it is (no
+// write, no fsync: a check run again into the same folder copies every
+// reference unchanged). Any failure before the rename leaves the old file
+// untouched and removes the temporary. Throws gooch::Error(ExitCode::output):
+//   "out/a.png: cannot write: No space left on device (writing the temporary
+//    out/.a.png.tmp-1234-0)".
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+
+// The same for text output (reports, provenance, state).
+inline void write_text_atomically(const std::filesystem::path& path, std::string_view text) {
+  write_file_atomically(path, text);
+}
+
+// Removes, in `dir`, the temporaries of write_file_atomically that no live
+// process owns: names `.<anything>.tmp-<pid>` or `.<anything>.tmp-<pid>-<n>`
+// (the older form without <n> included) that are regular files, whose <pid>
+// is not a running process, and whose flock can be taken at once. A live
+// writer's temporary is never removed: its pid is alive (kill(pid, 0)), and
+// it holds the flock for as long as it writes, which also covers a writer in
+// another PID namespace (a container sharing the folder), except for the
+// moment between its open() and its flock(). Returns how many were removed;
+// errors are ignored (clean-up is best effort, the write that follows reports
+// real problems).
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
+
+// ---- Reading ----------------------------------------------------------------
+
+// Size caps for inputs whose format has no natural bound, and for meshes
+// (whose importers read the whole file before validating it: without a cap a
+// 2 GB sparse OBJ costs 12-34 s before it is rejected). Images are bounded by
+// their headers; their file cap only bounds the read into memory.
+inline constexpr std::uint64_t kMaxSuiteFileBytes = std::uint64_t(16) << 20;    // 16 MiB: about 100k cases
+inline constexpr std::uint64_t kMaxResultsFileBytes = std::uint64_t(256) << 20; // 256 MiB: results.json, incremental.json
+inline constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t(1) << 30;      // 1 GiB: ~20M-triangle binary STL
+inline constexpr std::uint64_t kMaxImageFileBytes = std::uint64_t(2) << 30;     // 2 GiB: an 8192^2 RGBA float EXR, uncompressed
+
+// Reads the whole of the input file `path`; `what` names its role in
+// messages ("suite file", "mesh file", "image", ...). The file is opened
+// O_RDONLY | O_NONBLOCK | O_NOCTTY (a FIFO cannot block the open) and must be
+// a regular file (fstat of the opened descriptor, so what is checked is what
+// is read) of at most `max_bytes`; a file growing past the cap while it is
+// read is refused too. Throws gooch::Error(ExitCode::input) naming the path
+// and the reason: "x.toml: is a FIFO (named pipe), not a regular file",
+// "x.obj: 2.0 GiB, over the 1.0 GiB limit for a mesh file", or the OS error
+// (No such file or directory, Permission denied, Too many levels of symbolic
+// links, File name too long, ...).
+std::string read_input_file(const std::filesystem::path& path, std::uint64_t max_bytes, std::string_view what);
+
+// The checks of read_input_file without reading, for a library that opens
+// the file by path itself; returns the file's size. Between this check and
+// the library's open the path can be replaced (a race that only the caller's
+// own file system user can win); callers say so where they use it.
+std::uint64_t check_input_file(const std::filesystem::path& path, std::uint64_t max_bytes, std::string_view what);
+
+// Whether something exists at `path` (following links): false for "no such
+// file" (ENOENT, ENOTDIR), true for anything else that stat() finds. Any
+// other failure (a symlink loop, permission denied on a folder, a name too
+// long) throws gooch::Error(ExitCode::input) naming the path: it is never
+// taken for "missing", and never escapes as std::filesystem_error.
+bool input_exists(const std::filesystem::path& path);
+
+// "1.5 GiB", "512 KiB", "12 bytes": sizes in messages.
+std::string describe_size(std::uint64_t bytes);
+
+// ---- Time -------------------------------------------------------------------
 
 // The current time in UTC, ISO 8601: "2026-12-13T01:02:03Z".
 std::string utc_timestamp();

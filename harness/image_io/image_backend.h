@@ -10,6 +10,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "harness/image/image.h"
 #include "harness/image_io/image_io.h"
@@ -23,11 +24,17 @@ struct TextBox {
 };
 
 // The module's entry points; gooch::Error thrown inside propagates as usual.
+// The module touches no file: it encodes into and decodes from memory, and
+// image_io.cpp does the file I/O through harness/core/files.h (one atomic
+// writer for the whole program, one checked way to open an input).
 struct ImageBackend {
-  void (*write_float)(const std::string& path, const ImageF& image, const WriteOptions& options);
-  void (*write_8bit)(const std::string& path, const Image8& image, const WriteOptions& options);
-  ImageF (*read)(const std::string& path);
-  std::map<std::string, std::string> (*read_metadata)(const std::string& path);
+  // The encoded file; the format follows `path`'s extension, which with the
+  // path also names the image in messages.
+  std::vector<unsigned char> (*encode_float)(const std::string& path, const ImageF& image, const WriteOptions& options);
+  std::vector<unsigned char> (*encode_8bit)(const std::string& path, const Image8& image, const WriteOptions& options);
+  // `bytes` is the whole file that `path` names.
+  ImageF (*decode)(const std::string& path, const std::string& bytes);
+  std::map<std::string, std::string> (*decode_metadata)(const std::string& path, const std::string& bytes);
   // Draws `text` into `image` (RGBA float) with its baseline at (x, y).
   void (*draw_text)(ImageF& image, int x, int y, const std::string& text, int font_px, const std::string& font_file,
                     const float color[4]);
@@ -47,4 +54,4 @@ void preload_image_backend();
 }  // namespace gooch
 
 // The module exports this one symbol.
-extern "C" const gooch::ImageBackend* gooch_image_backend_v1();
+extern "C" const gooch::ImageBackend* gooch_image_backend_v2();

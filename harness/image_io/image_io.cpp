@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "harness/core/error.h"
+#include "harness/core/files.h"
 #include "harness/image_io/image_backend.h"
 
 namespace gooch {
@@ -39,9 +40,9 @@ const ImageBackend* load_backend(std::string& why) {
       continue;
     }
     using Entry = const ImageBackend* (*)();
-    auto entry = reinterpret_cast<Entry>(dlsym(handle, "gooch_image_backend_v1"));
+    auto entry = reinterpret_cast<Entry>(dlsym(handle, "gooch_image_backend_v2"));
     if (!entry) {
-      why += "\n  " + c.string() + ": no gooch_image_backend_v1";
+      why += "\n  " + c.string() + ": no gooch_image_backend_v2";
       continue;
     }
     return entry();
@@ -82,17 +83,21 @@ void preload_image_backend() {
 }
 
 void write_image(const std::string& path, const ImageF& image, const WriteOptions& options) {
-  image_backend().write_float(path, image, options);
+  const std::vector<unsigned char> bytes = image_backend().encode_float(path, image, options);
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 void write_image(const std::string& path, const Image8& image, const WriteOptions& options) {
-  image_backend().write_8bit(path, image, options);
+  const std::vector<unsigned char> bytes = image_backend().encode_8bit(path, image, options);
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
-ImageF read_image(const std::string& path) { return image_backend().read(path); }
+ImageF read_image(const std::string& path) {
+  return image_backend().decode(path, read_input_file(path, kMaxImageFileBytes, "image"));
+}
 
 std::map<std::string, std::string> read_image_metadata(const std::string& path) {
-  return image_backend().read_metadata(path);
+  return image_backend().decode_metadata(path, read_input_file(path, kMaxImageFileBytes, "image"));
 }
 
 }  // namespace gooch

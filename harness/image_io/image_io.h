@@ -19,14 +19,17 @@ struct WriteOptions {
   std::map<std::string, std::string> metadata;  // written as string attributes (e.g. provenance)
 };
 
-// Writes to a temporary file beside `path`, then renames it over `path`, so a
-// reader never sees a half-written image and an interrupted write leaves the
-// old file intact.
+// Encodes in memory, then hands the bytes to write_file_atomically
+// (harness/core/files.h): a reader never sees a half-written image, a failed
+// write (a full disk) leaves the old file intact and throws
+// ExitCode::output naming the file and the OS error.
 void write_image(const std::string& path, const ImageF& image, const WriteOptions& options = {});
 void write_image(const std::string& path, const Image8& image, const WriteOptions& options = {});
 
 // Reads any format OpenImageIO knows; values as float, RGBA (a missing alpha
-// becomes 1, grey becomes RGB).
+// becomes 1, grey becomes RGB). The file is read by read_input_file
+// (harness/core/files.h: a regular file of at most kMaxImageFileBytes,
+// opened without blocking) and decoded from memory.
 ImageF read_image(const std::string& path);
 // The string metadata of a file (e.g. "gooch:colour").
 std::map<std::string, std::string> read_image_metadata(const std::string& path);

@@ -4,14 +4,13 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <sstream>
+#include <vector>
 
 #include "harness/core/error.h"
 
@@ -32,14 +31,23 @@ OIIO::TypeDesc type_of(PixelDepth d) {
   return OIIO::TypeDesc::UINT8;
 }
 
-void write_pixels(const std::string& path, int width, int height, int channels, OIIO::TypeDesc in_type,
-                  const void* data, const WriteOptions& options) {
+// Encodes into memory (OpenImageIO's IOVecOutput) rather than into a file:
+// the bytes then reach the disk only through write_file_atomically, which
+// checks every write, fsync and close. Letting OpenImageIO write the file
+// cannot be made honest from outside: its PNG writer goes through stdio
+// without checking fwrite or fclose, so on a full disk it reported success
+// for an empty file, and a short file cannot be told from a whole one
+// afterwards.
+std::vector<unsigned char> encode_pixels(const std::string& path, int width, int height, int channels,
+                                         OIIO::TypeDesc in_type, const void* data, const WriteOptions& options) {
   if (width <= 0 || height <= 0) throw Error(ExitCode::internal, path + ": cannot write an empty image");
   const fs::path target(path);
   std::string format = target.extension().string();
   if (!format.empty()) format.erase(0, 1);
-  auto out = OIIO::ImageOutput::create(format.empty() ? path : format);
-  if (!out) {
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  auto out = OIIO::ImageOutput::create(format.empty() ? path : format, &memory);
+  if (!out || !out->supports("ioproxy")) {
     throw Error(ExitCode::output, path + ": no image writer for '" + target.extension().string() +
                                       "' (use .png, .exr or .tif): " + OIIO::geterror());
   }
@@ -58,45 +66,46 @@ void write_pixels(const std::string& path, int width, int height, int channels, 
     for (const auto& [key, value] : options.metadata) description += "\n" + key + "=" + value;
     spec.attribute("ImageDescription", description);
   }
-
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const fs::path tmp = dir / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()));
-  if (!out->open(tmp.string(), spec)) {
-    throw Error(ExitCode::output, path + ": cannot open for writing: " + out->geterror());
-  }
+  if (!out->open(path, spec)) throw Error(ExitCode::output, path + ": cannot encode the image: " + out->geterror());
   const bool wrote = out->write_image(in_type, data);
   const bool closed = out->close();
-  if (!wrote || !closed) {
-    const std::string why = out->geterror();
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw Error(ExitCode::output, path + ": write failed: " + why);
+  if (!wrote || !closed || bytes.empty()) {
+    throw Error(ExitCode::output, path + ": cannot encode the image: " + out->geterror());
   }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error(ExitCode::output, path + ": cannot rename the finished file into place: " + ec.message());
-  }
+  return bytes;
 }
 
-void module_write_float(const std::string& path, const ImageF& image, const WriteOptions& options) {
-  write_pixels(path, image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT, image.pixels.data(), options);
+std::vector<unsigned char> module_encode_float(const std::string& path, const ImageF& image,
+                                               const WriteOptions& options) {
+  return encode_pixels(path, image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT, image.pixels.data(),
+                       options);
 }
 
-void module_write_8bit(const std::string& path, const Image8& image, const WriteOptions& options) {
+std::vector<unsigned char> module_encode_8bit(const std::string& path, const Image8& image,
+                                              const WriteOptions& options) {
   WriteOptions o = options;
   if (o.depth != PixelDepth::u8) o.depth = PixelDepth::u8;
-  write_pixels(path, image.width, image.height, image.channels, OIIO::TypeDesc::UINT8, image.pixels.data(), o);
+  return encode_pixels(path, image.width, image.height, image.channels, OIIO::TypeDesc::UINT8, image.pixels.data(),
+                       o);
 }
 
-ImageF module_read(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
+// Decodes bytes that read_input_file read (OpenImageIO's IOMemReader), so
+// what was checked (a regular file of bounded size) is what is decoded; the
+// format follows the name's extension, else the content.
+std::unique_ptr<OIIO::ImageInput> open_bytes(const std::string& path, const std::string& bytes,
+                                             OIIO::Filesystem::IOMemReader& memory) {
+  auto in = OIIO::ImageInput::open(path, nullptr, &memory);
   if (!in) {
     std::string why = OIIO::geterror();
-    if (!fs::exists(path)) why = "no such file";
+    if (why.empty()) why = bytes.empty() ? "the file is empty" : "not an image format OpenImageIO reads";
     throw Error(ExitCode::input, path + ": cannot read image: " + why);
   }
+  return in;
+}
+
+ImageF module_decode(const std::string& path, const std::string& bytes) {
+  OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+  auto in = open_bytes(path, bytes, memory);
   const OIIO::ImageSpec& spec = in->spec();
   const int w = spec.width, h = spec.height, c = spec.nchannels;
   if (w <= 0 || h <= 0 || c <= 0 || std::int64_t(w) * h > (std::int64_t(1) << 28)) {
@@ -123,9 +132,9 @@ ImageF module_read(const std::string& path) {
   return out;
 }
 
-std::map<std::string, std::string> module_read_metadata(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw Error(ExitCode::input, path + ": cannot read image: " + OIIO::geterror());
+std::map<std::string, std::string> module_decode_metadata(const std::string& path, const std::string& bytes) {
+  OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+  auto in = open_bytes(path, bytes, memory);
   std::map<std::string, std::string> out;
   for (const OIIO::ParamValue& p : in->spec().extra_attribs) {
     if (p.type() == OIIO::TypeDesc::STRING) out[p.name().string()] = p.get_string();
@@ -164,9 +173,9 @@ TextBox module_measure_text(const std::string& text, int font_px, const std::str
 
 }  // namespace gooch
 
-extern "C" __attribute__((visibility("default"))) const gooch::ImageBackend* gooch_image_backend_v1() {
-  static const gooch::ImageBackend backend{&gooch::module_write_float, &gooch::module_write_8bit, &gooch::module_read,
-                                           &gooch::module_read_metadata, &gooch::module_draw_text,
-                                           &gooch::module_measure_text};
+extern "C" __attribute__((visibility("default"))) const gooch::ImageBackend* gooch_image_backend_v2() {
+  static const gooch::ImageBackend backend{&gooch::module_encode_float, &gooch::module_encode_8bit,
+                                           &gooch::module_decode, &gooch::module_decode_metadata,
+                                           &gooch::module_draw_text, &gooch::module_measure_text};
   return &backend;
 }

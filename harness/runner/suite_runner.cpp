@@ -84,10 +84,8 @@ report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec&
     // The reference is shown for every case: copy it (no re-encode) when it
     // is a file, else encode it.
     const fs::path ref_copy = images / (stem + ".reference.png");
-    if (fs::exists(spec.reference) && label == spec.reference.string()) {
-      std::error_code ec;
-      fs::copy_file(spec.reference, ref_copy, fs::copy_options::overwrite_existing, ec);
-      if (ec) throw Error(ExitCode::output, ref_copy.string() + ": " + ec.message());
+    if (label == spec.reference.string() && spec.reference.extension() == ".png") {
+      write_file_atomically(ref_copy, read_input_file(spec.reference, kMaxImageFileBytes, "reference image"));
     } else {
       write_image(ref_copy.string(), expected, report_png());
     }
@@ -110,6 +108,7 @@ report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec&
       result.images["flip"] = "images/" + stem + ".flip.png";
     }
   } catch (const Error& e) {
+    if (e.code() == ExitCode::output) throw;  // a write that failed ends the command (exit 7), see run_suite
     result.status = Status::error;
     result.message = e.what();
   }
@@ -283,6 +282,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
                                try {
                                  return bless_case(c, img, options, provenance, r);
                                } catch (const Error& e) {
+                                 if (e.code() == ExitCode::output) throw;
                                  r.status = Status::error;
                                  r.message = e.what();
                                  return r;
@@ -300,6 +300,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
             r.images["actual"] = file_stem(c.name) + ".png";
             r.message = "wrote " + path;
           } catch (const Error& e) {
+            if (e.code() == ExitCode::output) throw;
             r.status = Status::error;
             r.message = e.what();
           }

@@ -8,6 +8,12 @@
 //
 // check never writes into the suite's folder: its images and reports go to
 // RunOptions::out_dir.
+//
+// Every file goes through write_file_atomically (harness/core/files.h). A
+// case that cannot be rendered or compared is that case's error (exit 4); a
+// file that cannot be written ends the run: run_suite throws that
+// gooch::Error(ExitCode::output) (exit 7), naming the file and the OS error,
+// after the cases before it were reported.
 
 #include <cstdio>
 #include <filesystem>

@@ -11,7 +11,7 @@ target_compile_definitions(harness_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:goo
 add_dependencies(harness_tests gooch)
 
 # Further areas of harness/ with test binaries of their own.
-foreach(area compare report truth suite runner bench)
+foreach(area core compare report truth suite runner bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -63,7 +63,7 @@ TEST(ImageIo, ErrorsNameTheFileAndReason) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::input);
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.png"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos) << e.what();
   }
   try {
     write_image("/nonexistent/dir/x.png", gradient(2, 2));

@@ -1,0 +1,90 @@
+#pragma once
+// Runs the gooch command as a child process, the way a user or CI does, and
+// captures its exit code, stdout and stderr; optionally in another working
+// folder and under a file-size limit (RLIMIT_FSIZE, the fault a full disk
+// causes, without a mount). Also: a folder's files, byte for byte, to show
+// what a failed command left alone.
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace gooch::testing {
+
+struct GoochRun {
+  int code = -1;  // exit status; -1 when killed by a signal
+  std::string out, err;
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct GoochOptions {
+  std::filesystem::path cwd;     // empty: the test's own
+  long long max_file_bytes = 0;  // RLIMIT_FSIZE in the child; 0: none
+};
+
+inline GoochRun run_gooch(const std::vector<std::string>& args, const GoochOptions& options = {}) {
+  namespace fs = std::filesystem;
+  static int counter = 0;
+  const fs::path base = fs::temp_directory_path() /
+                        ("gooch-run-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
+  const std::string out = base.string() + ".out", err = base.string() + ".err";
+  const pid_t child = fork();
+  if (child == 0) {
+    const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0) _exit(126);
+    if (!options.cwd.empty() && chdir(options.cwd.c_str()) != 0) _exit(126);
+    if (options.max_file_bytes > 0) {
+      rlimit limit{rlim_t(options.max_file_bytes), rlim_t(options.max_file_bytes)};
+      if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(126);
+    }
+    std::vector<char*> argv;
+    std::string binary = GOOCH_BINARY;
+    argv.push_back(binary.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(binary.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  GoochRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+// Every regular file under `dir` (relative path -> bytes).
+inline std::map<std::string, std::string> snapshot(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) files[e.path().lexically_relative(dir).string()] = slurp(e.path());
+  }
+  return files;
+}
+
+// Names under `dir` that look like a temporary of the atomic writer.
+inline std::vector<std::string> temporaries_in(const std::filesystem::path& dir) {
+  std::vector<std::string> found;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (e.path().filename().string().find(".tmp-") != std::string::npos) found.push_back(e.path().string());
+  }
+  return found;
+}
+
+}  // namespace gooch::testing
