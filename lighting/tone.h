@@ -6,15 +6,26 @@
 // the paper's own OpenGL approximation gives k_warm at l.n = 1.
 // GLSL twin: lighting/tone.glsl.
 
+#include "lighting/colour.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
 
 // Rec. 709 luminance of blue (0,0,1) and of yellow (1,1,0) = 0.2126 + 0.7152:
 // (0,0,b) and (y,y,0) have equal luminance when 0.0722*b = 0.9278*y. These
-// are the definition of luminance (ITU-R BT.709), not model constants.
-inline constexpr double kRec709BlueLuminance = 0.0722;
-inline constexpr double kRec709YellowLuminance = 0.9278;
+// are the definition of luminance (ITU-R BT.709, lighting/colour.h), not
+// model constants.
+//
+// Luminance is linear in linear-light RGB, so the balance holds for the whole
+// blend only where the shading values are linear light: with srgb_output
+// (shade linearly, encode for the display) CIE L* on an sRGB display is the
+// same for every normal, which is what Fig. 6's caption promises. Applied to
+// display values (no srgb_output, as the paper shades) the same weights keep
+// luma constant, not luminance: on the tone sphere L* then runs from about 5
+// (lit) to 28 (unlit). Both are in the paper suite (sphere-tone-linear,
+// sphere-tone) and tests/lighting/tone_test.cpp pins both properties.
+inline constexpr double kRec709BlueLuminance = kRec709Blue;
+inline constexpr double kRec709YellowLuminance = kRec709Red + kRec709Green;
 
 enum ToneLuminance : int {
   tone_as_given = 0,     // b and y as given

@@ -14,6 +14,7 @@
 #include "harness/report/html_report.h"
 #include "harness/runner/case_renderer.h"
 #include "harness/runner/contact_sheet.h"
+#include "harness/runner/figure_measures.h"
 #include "harness/suite/suite_file.h"
 
 namespace gooch::cli {
@@ -52,6 +53,24 @@ Run add_figures_command(CLI::App& app) {
         }
       }
     }
+    // Measured on the written PNG, read back as a display would get it.
+    std::map<std::string, std::string> measured;
+    for (const suite::FigureSpec& f : s.figures) {
+      if (f.measure != "lightness") continue;
+      for (const auto& row : f.rows) {
+        for (const std::string& name : row) {
+          if (measured.count(name)) continue;
+          const std::vector<std::uint8_t> mask = runner::surface_pixels(renderer, *s.find(name), images[name]);
+          const ImageF written = read_image((out / "cases" / (name + ".png")).string());
+          measured[name] = runner::describe(runner::lightness_range(written, mask));
+        }
+      }
+    }
+    const auto label_of = [&](const suite::FigureSpec& f, const suite::CaseSpec& c) {
+      std::string label = c.caption.empty() ? c.name : c.caption;
+      if (!f.measure.empty()) label += "; " + measured[c.name];
+      return label;
+    };
     std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"/><title>" +
                        report::escape_html(s.name) + " figures</title><style>body{font-family:sans-serif;max-width:"
                        "1400px;margin:2em auto;color:#222}img{max-width:100%;border:1px solid #ccc}"
@@ -65,19 +84,30 @@ Run add_figures_command(CLI::App& app) {
         std::vector<runner::SheetCell> cells;
         for (const std::string& name : row) {
           const suite::CaseSpec* c = s.find(name);
-          cells.push_back({&images[name], c->caption.empty() ? c->name : c->caption});
+          cells.push_back({&images[name], label_of(f, *c)});
         }
         rows.push_back(std::move(cells));
       }
       const std::string file = f.name + ".png";
       write_image((out / file).string(), runner::compose_sheet(f.title, f.caption, rows));
       std::printf("wrote %s\n", (out / file).string().c_str());
-      html += "<h2>" + report::escape_html(f.title) + "</h2>\n<p>" + report::escape_html(f.caption) +
-              "</p>\n<img src=\"" + report::escape_html(file) + "\" alt=\"" + report::escape_html(f.title) +
+      html += "<h2>" + report::escape_html(f.title) + "</h2>\n<p>" + report::escape_html(f.caption) + "</p>\n";
+      if (f.measure == "lightness") {
+        html += "<p>Measured by gooch on each written PNG, decoded as an sRGB display shows it: CIE L* over the "
+                "pixels that show the surface alone (fully covered, no edge line).</p>\n<ul>\n";
+        for (const auto& row : f.rows) {
+          for (const std::string& name : row) {
+            html += "<li>" + report::escape_html(name + ": " + measured[name]) + "</li>\n";
+          }
+        }
+        html += "</ul>\n";
+      }
+      html += "<img src=\"" + report::escape_html(file) + "\" alt=\"" + report::escape_html(f.title) +
               "\"/>\n<details><summary>Parameters of each case</summary>\n";
       for (const auto& row : f.rows) {
         for (const std::string& name : row) {
           html += "<h3>" + report::escape_html(name) + "</h3><table>\n";
+
           for (const auto& [k, v] : s.find(name)->describe()) {
             html += "<tr><td>" + report::escape_html(k) + "</td><td>" + report::escape_html(v) + "</td></tr>\n";
           }

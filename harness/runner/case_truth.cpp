@@ -8,6 +8,7 @@
 #include "harness/runner/case_hash.h"
 #include "harness/runner/case_renderer.h"
 #include "harness/truth/truth_renderer.h"
+#include "lighting/colour.h"
 #include "lighting/models.h"
 
 namespace gooch::runner {
@@ -15,13 +16,6 @@ namespace gooch::runner {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The sRGB encoding of surface.frag's SRGB_OUTPUT (IEC 61966-2-1), for cases
-// shaded linearly.
-double srgb_encode(double c) {
-  c = std::clamp(c, 0.0, 1.0);
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
 
 std::vector<std::array<glm::dvec3, 2>> to_double(const std::vector<models::Segment>& segments) {
   std::vector<std::array<glm::dvec3, 2>> out;
@@ -92,7 +86,7 @@ ImageF render_case_truth(const suite::CaseSpec& spec, const models::Mesh& mesh,
   const truth::Shader shader = [params, srgb](const lighting::Vec3& n, const lighting::Vec3& l,
                                               const lighting::Vec3& v) {
     lighting::Color c = lighting::shade(params, n, l, v);
-    if (srgb) c = {srgb_encode(c.x), srgb_encode(c.y), srgb_encode(c.z)};
+    if (srgb) c = {lighting::srgb_encode(c.x), lighting::srgb_encode(c.y), lighting::srgb_encode(c.z)};
     return c;
   };
   truth::TruthOptions options;

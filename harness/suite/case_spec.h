@@ -85,6 +85,10 @@ struct FigureSpec {
   std::string title;    // e.g. "SIG98 Fig. 3-5: Phong, solid + highlights + edges, restricted Phong + edges"
   std::string caption;  // what it shows and how to read it
   std::vector<std::vector<std::string>> rows;  // case names, row by row
+  // What `gooch figures` measures on each cell's written image and adds to
+  // its label: "" nothing, "lightness" the range of CIE L* over the pixels
+  // that show the surface alone (harness/runner/figure_measures.h).
+  std::string measure;
 };
 
 struct Suite {

@@ -519,6 +519,7 @@ Suite parse_suite(const std::string& text, const fs::path& file) {
       named.allow("name");
       f.title = named.string("title").value_or(f.name);
       f.caption = named.string("caption").value_or("");
+      f.measure = named.string("measure", {"lightness"}).value_or("");
       const toml::node* rows = named.node("rows");
       const toml::array* ra = rows ? rows->as_array() : nullptr;
       if (!ra || ra->empty()) named.fail(rows ? rows : ft, "rows", "expected an array of arrays of case names");

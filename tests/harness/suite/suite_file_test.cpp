@@ -184,6 +184,18 @@ TEST(SuiteFile, ACoolToWarmPresetSetsTheEndsAndKeysBesideItOverride) {
   EXPECT_NE(e.find("model 'lambert' has no cool-to-warm ends"), std::string::npos) << e;
 }
 
+TEST(SuiteFile, AFigureMayMeasureLightness) {
+  const Suite s = parse_suite(std::string(kCase) + "[[figure]]\nname = \"f\"\nmeasure = \"lightness\"\nrows = [[\"c\"]]\n",
+                              "/tmp/x/suite.toml");
+  EXPECT_EQ(s.figures.at(0).measure, "lightness");
+  EXPECT_EQ(parse_suite(std::string(kCase) + "[[figure]]\nname = \"f\"\nrows = [[\"c\"]]\n", "/tmp/x/suite.toml")
+                .figures.at(0)
+                .measure,
+            "");
+  const std::string e = error_of(std::string(kCase) + "[[figure]]\nname = \"f\"\nmeasure = \"hue\"\nrows = [[\"c\"]]\n");
+  EXPECT_NE(e.find("measure: expected one of lightness, got \"hue\""), std::string::npos) << e;
+}
+
 TEST(SuiteFile, MissingModelOrLightingOrDuplicateNames) {
   EXPECT_NE(error_of("[[case]]\nname = \"c\"\nlighting = { model = \"lambert\" }\n").find("model: missing"), std::string::npos);
   EXPECT_NE(error_of("[[case]]\nname = \"c\"\nmodel = \"sphere\"\n").find("lighting: missing"), std::string::npos);
