@@ -4,6 +4,7 @@
 # is opened at run time, so one binary serves EGL and OSMesa.
 add_library(gooch_gl STATIC
   gl.cpp
+  gl_object.cpp
   gl_errors.cpp
   context.cpp
   egl_context.cpp

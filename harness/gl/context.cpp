@@ -1,11 +1,13 @@
 #include "harness/gl/context.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstring>
 
 #include "harness/core/error.h"
 #include "harness/gl/gl.h"
+#include "harness/gl/gl_object.h"
 
 namespace gooch::gl {
 
@@ -13,12 +15,21 @@ bool ContextInfo::has_extension(const std::string& name) const {
   return std::find(gl_extensions.begin(), gl_extensions.end(), name) != gl_extensions.end();
 }
 
-Context::Context() : table_(std::make_unique<FunctionTable>()) {}
-Context::~Context() = default;
+namespace {
+std::atomic<std::uint64_t> next_context_id{1};
+}  // namespace
+
+Context::Context() : id_(next_context_id++), table_(std::make_unique<FunctionTable>()) {}
+
+Context::~Context() {
+  // The backend's destructor has released and destroyed the context by now.
+  if (current_context_id() == id_) set_current_context_id(0);
+}
 
 void Context::make_current() {
   backend_make_current();
   install_function_table(*table_);
+  set_current_context_id(id_);
 }
 
 std::vector<DebugMessage> Context::take_debug_messages() {
@@ -79,6 +90,7 @@ struct DebugSink {
 void Context::finish_setup(ProcAddress resolve, bool debug) {
   *table_ = load_function_table(resolve);
   install_function_table(*table_);
+  set_current_context_id(id_);
   if (!glGetString || !glGetIntegerv) {
     throw Error(ExitCode::no_context, "GetProcAddress(glGetString) returned null: the GL library is unusable");
   }

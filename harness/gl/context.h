@@ -5,6 +5,7 @@
 // available and 3.3 at least, never forward-compatible (glLineWidth > 1 is an
 // error there, and nothing here needs the restriction).
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +50,9 @@ struct ContextInfo {
   bool has_extension(const std::string& name) const;
 };
 
+// A context owns its backend's handle (the EGL or OSMesa context) through a
+// member of its own, so a backend constructor that throws after creating it
+// (in finish_setup, say) still destroys it. Move-only through unique_ptr.
 class Context {
  public:
   virtual ~Context();
@@ -57,6 +61,8 @@ class Context {
 
   // Makes the context current on this thread and installs its entry points.
   void make_current();
+  // Unique in the process; what GL object owners remember (gl_object.h).
+  std::uint64_t id() const { return id_; }
   const ContextInfo& info() const { return info_; }
 
   // KHR_debug messages collected since the last call (debug contexts only).
@@ -74,6 +80,7 @@ class Context {
 
  private:
   friend struct DebugSink;
+  std::uint64_t id_;
   std::unique_ptr<FunctionTable> table_;
   bool debug_ = false;
   std::vector<DebugMessage> messages_;

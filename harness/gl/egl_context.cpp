@@ -9,6 +9,7 @@
 #include <cstring>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "harness/core/error.h"
@@ -75,6 +76,41 @@ F egl_proc(const char* name) {
 
 void* resolve(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
 
+// The EGL context handle, owned: released (if current) and destroyed when
+// the owner goes, including when EglContext's constructor throws after
+// eglCreateContext (its members are destroyed then; its destructor is not
+// run). Move-only.
+class OwnedEglContext {
+ public:
+  OwnedEglContext() = default;
+  OwnedEglContext(EGLDisplay display, EGLContext context) : display_(display), context_(context) {}
+  ~OwnedEglContext() { reset(); }
+  OwnedEglContext(OwnedEglContext&& o) noexcept
+      : display_(std::exchange(o.display_, EGL_NO_DISPLAY)), context_(std::exchange(o.context_, EGL_NO_CONTEXT)) {}
+  OwnedEglContext& operator=(OwnedEglContext&& o) noexcept {
+    if (this != &o) {
+      reset();
+      display_ = std::exchange(o.display_, EGL_NO_DISPLAY);
+      context_ = std::exchange(o.context_, EGL_NO_CONTEXT);
+    }
+    return *this;
+  }
+  OwnedEglContext(const OwnedEglContext&) = delete;
+  OwnedEglContext& operator=(const OwnedEglContext&) = delete;
+
+  EGLContext get() const { return context_; }
+  void reset() noexcept {
+    if (context_ == EGL_NO_CONTEXT) return;
+    if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(display_, context_);
+    context_ = EGL_NO_CONTEXT;
+  }
+
+ private:
+  EGLDisplay display_ = EGL_NO_DISPLAY;
+  EGLContext context_ = EGL_NO_CONTEXT;
+};
+
 class EglContext final : public Context {
  public:
   EglContext(EGLDisplay display, std::string backend_name, const ContextOptions& options) : display_(display) {
@@ -102,35 +138,33 @@ class EglContext final : public Context {
       const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, v.major, EGL_CONTEXT_MINOR_VERSION, v.minor,
                                 EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                 EGL_CONTEXT_OPENGL_DEBUG, options.debug ? EGL_TRUE : EGL_FALSE, EGL_NONE};
-      context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, attribs);
-      if (context_ != EGL_NO_CONTEXT) break;
+      context_ = OwnedEglContext(display_, eglCreateContext(display_, config, EGL_NO_CONTEXT, attribs));
+      if (context_.get() != EGL_NO_CONTEXT) break;
       last_error = egl_error_name(eglGetError());
     }
-    if (context_ == EGL_NO_CONTEXT) {
+    if (context_.get() == EGL_NO_CONTEXT) {
       throw Error(ExitCode::no_context, "eglCreateContext (OpenGL 3.3-4.5 core) failed: " + last_error);
     }
     backend_make_current();
     finish_setup(&resolve, options.debug);
   }
 
-  ~EglContext() override {
-    if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    eglDestroyContext(display_, context_);
-    // No eglTerminate: EGL displays are per device, not per context, and
-    // terminating one would destroy every other context on the same device
-    // in this process. The display lives as long as the process.
-  }
+  // The context goes with context_. No eglTerminate: EGL displays are per
+  // device, not per context, and terminating one would destroy every other
+  // context on the same device in this process. The display lives as long
+  // as the process.
+  ~EglContext() override = default;
 
   ContextInfo& mutable_info() { return info_; }
 
  protected:
   void backend_make_current() override {
-    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) fail("eglMakeCurrent");
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_.get())) fail("eglMakeCurrent");
   }
 
  private:
   EGLDisplay display_;
-  EGLContext context_ = EGL_NO_CONTEXT;
+  OwnedEglContext context_;
 };
 
 struct DeviceEntry {

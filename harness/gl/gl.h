@@ -29,6 +29,9 @@ void install_function_table(const FunctionTable& table);
 
 // "GL_INVALID_ENUM" for GL_INVALID_ENUM; "0x...." for an unknown value.
 std::string error_name(GLenum error);
+// "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT" for that glCheckFramebufferStatus
+// value; "0x...." for an unknown one.
+std::string framebuffer_status_name(GLenum status);
 // Drains glGetError. If any error was pending, throws gooch::Error naming
 // `call` and every error seen, e.g. "glTexImage2D: GL_INVALID_VALUE".
 void check_errors(const char* call);

@@ -11,6 +11,7 @@
 #include <dlfcn.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "harness/core/error.h"
@@ -47,19 +48,46 @@ const OsmesaApi& osmesa_api() {
 
 void* resolve(const char* name) { return reinterpret_cast<void*>(osmesa_api().get_proc_address(name)); }
 
+// The OSMesa context handle, owned: destroyed when the owner goes, including
+// when OsmesaContext's constructor throws after creating it. Move-only.
+class OwnedOsmesaContext {
+ public:
+  OwnedOsmesaContext() = default;
+  explicit OwnedOsmesaContext(OSMesaContext context) : context_(context) {}
+  ~OwnedOsmesaContext() { reset(); }
+  OwnedOsmesaContext(OwnedOsmesaContext&& o) noexcept : context_(std::exchange(o.context_, nullptr)) {}
+  OwnedOsmesaContext& operator=(OwnedOsmesaContext&& o) noexcept {
+    if (this != &o) {
+      reset();
+      context_ = std::exchange(o.context_, nullptr);
+    }
+    return *this;
+  }
+  OwnedOsmesaContext(const OwnedOsmesaContext&) = delete;
+  OwnedOsmesaContext& operator=(const OwnedOsmesaContext&) = delete;
+
+  OSMesaContext get() const { return context_; }
+  void reset() noexcept {
+    if (context_) osmesa_api().destroy_context(context_);
+    context_ = nullptr;
+  }
+
+ private:
+  OSMesaContext context_ = nullptr;
+};
+
 class OsmesaContext final : public Context {
  public:
   explicit OsmesaContext(const ContextOptions& options) {
     const OsmesaApi& api = osmesa_api();
-    std::string last;
     for (const GlVersion& v : kGlVersionsToTry) {
       const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                              OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, v.major,
                              OSMESA_CONTEXT_MINOR_VERSION, v.minor, 0};
-      context_ = api.create_context_attribs(attribs, nullptr);
-      if (context_) break;
+      context_ = OwnedOsmesaContext(api.create_context_attribs(attribs, nullptr));
+      if (context_.get()) break;
     }
-    if (!context_) {
+    if (!context_.get()) {
       throw Error(ExitCode::no_context, "OSMesaCreateContextAttribs (OpenGL 3.3-4.5 core profile) returned null");
     }
     info_.backend = "osmesa";
@@ -67,20 +95,21 @@ class OsmesaContext final : public Context {
     backend_make_current();
     finish_setup(&resolve, options.debug);
   }
-  ~OsmesaContext() override { osmesa_api().destroy_context(context_); }
+  ~OsmesaContext() override = default;  // context_ destroys the context
 
  protected:
   void backend_make_current() override {
     // OSMesa wants a buffer to make a context current. gooch renders into
     // framebuffer objects only, so a 1x1 buffer suffices.
-    if (!osmesa_api().make_current(context_, buffer_, GL_UNSIGNED_BYTE, 1, 1)) {
+    if (!osmesa_api().make_current(context_.get(), buffer_, GL_UNSIGNED_BYTE, 1, 1)) {
       throw Error(ExitCode::no_context, "OSMesaMakeCurrent failed");
     }
   }
 
  private:
-  OSMesaContext context_ = nullptr;
+  // buffer_ first: OSMesa may touch it until the context is destroyed.
   unsigned char buffer_[4] = {};
+  OwnedOsmesaContext context_;
 };
 
 }  // namespace

@@ -8,7 +8,8 @@ add_library(gooch_render STATIC
   gpu_mesh.cpp
   surface_pass.cpp
   line_pass.cpp
-  lighting_binding.cpp)
+  lighting_binding.cpp
+  shade_probe.cpp)
 gooch_target_defaults(gooch_render)
 gooch_embed_shaders(gooch_render)
 target_link_libraries(gooch_render PUBLIC gooch_gl gooch_scene gooch_image gooch_models gooch_lighting glm::glm)

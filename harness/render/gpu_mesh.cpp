@@ -11,11 +11,11 @@ GpuMesh::GpuMesh(const models::Mesh& mesh) : count_(GLsizei(mesh.indices.size())
     throw Error(ExitCode::internal, mesh.name + ": " + std::to_string(mesh.normals.size()) + " normals for " +
                                         std::to_string(mesh.positions.size()) + " positions");
   }
-  glGenVertexArrays(1, &vao_);
-  glBindVertexArray(vao_);
-  const auto upload = [](GLuint& buffer, GLenum target, const void* data, size_t bytes) {
-    glGenBuffers(1, &buffer);
-    glBindBuffer(target, buffer);
+  vao_ = gl::VertexArray::create();
+  glBindVertexArray(vao_.id());
+  const auto upload = [](gl::Buffer& buffer, GLenum target, const void* data, size_t bytes) {
+    buffer = gl::Buffer::create();
+    glBindBuffer(target, buffer.id());
     glBufferData(target, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
   };
   upload(positions_, GL_ARRAY_BUFFER, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
@@ -29,15 +29,8 @@ GpuMesh::GpuMesh(const models::Mesh& mesh) : count_(GLsizei(mesh.indices.size())
   check_errors(("uploading mesh " + mesh.name).c_str());
 }
 
-GpuMesh::~GpuMesh() {
-  if (!glDeleteBuffers) return;
-  GLuint buffers[] = {positions_, normals_, indices_};
-  glDeleteBuffers(3, buffers);
-  glDeleteVertexArrays(1, &vao_);
-}
-
 void GpuMesh::draw() const {
-  glBindVertexArray(vao_);
+  glBindVertexArray(vao_.id());
   glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
 }

@@ -1,10 +1,9 @@
 #pragma once
 // The GL side of the lighting registry (lighting/models.h): builds a model's
 // program, binds its parameters as uniforms, draws it (both passes for the
-// SIG98 section 6 two-light approximation), and evaluates its GLSL twin on
-// arbitrary inputs (the shade probe) for comparison with the CPU reference.
+// SIG98 section 6 two-light approximation). The shade probe, which evaluates
+// a GLSL twin on arbitrary inputs, is shade_probe.h.
 
-#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -39,14 +38,5 @@ void bind_model_params(const Program& program, const lighting::AnyParams& params
 // happens on encoded values.
 void draw_model(const Program& program, const GpuMesh& mesh, const SurfaceFrame& frame,
                 const lighting::AnyParams& params);
-
-struct ShadeInput {
-  glm::vec3 n, l, v;  // unit normal, towards the light, towards the eye
-};
-
-// The model's GLSL shade() on each input, in order, computed in a float
-// render target (shade_probe.frag). One pass, no blending: a two_light
-// model gives both terms at once, as its CPU twin does.
-std::vector<glm::vec3> shade_on_gpu(const lighting::AnyParams& params, std::span<const ShadeInput> inputs);
 
 }  // namespace gooch::render

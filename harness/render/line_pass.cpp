@@ -12,22 +12,14 @@ using namespace gooch::gl;
 LinePass::LinePass()
     : program_({"lines", compose_shader("harness/render/shaders/lines.vert"),
                 compose_shader("harness/render/shaders/lines.geom"), compose_shader("harness/render/shaders/lines.frag")}) {
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &vertices_);
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, vertices_);
+  vao_ = gl::VertexArray::create();
+  vertices_ = gl::Buffer::create();
+  glBindVertexArray(vao_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, vertices_.id());
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
   glBindVertexArray(0);
   check_errors("creating the line pass");
-}
-
-LinePass::~LinePass() {
-  if (!glDeleteBuffers) return;
-  glDeleteBuffers(1, &vertices_);
-  glDeleteVertexArrays(1, &vao_);
-  if (depth_fbo_) glDeleteFramebuffers(1, &depth_fbo_);
-  if (depth_texture_) glDeleteTextures(1, &depth_texture_);
 }
 
 void LinePass::copy_depth(const scene::TargetSpec& target) {
@@ -35,24 +27,25 @@ void LinePass::copy_depth(const scene::TargetSpec& target) {
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
   if (!depth_texture_ || depth_width_ != target.width || depth_height_ != target.height ||
       depth_format_ != target.depth) {
-    if (depth_fbo_) glDeleteFramebuffers(1, &depth_fbo_);
-    if (depth_texture_) glDeleteTextures(1, &depth_texture_);
+    depth_fbo_.reset();
+    depth_texture_.reset();
+    depth_width_ = depth_height_ = 0;
     // Blits of depth need identical formats on both sides.
     const GLenum internal = target.depth == scene::DepthFormat::d32f ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24;
-    glGenTextures(1, &depth_texture_);
-    glBindTexture(GL_TEXTURE_2D, depth_texture_);
+    depth_texture_ = gl::Texture::create();
+    glBindTexture(GL_TEXTURE_2D, depth_texture_.id());
     glTexStorage2D(GL_TEXTURE_2D, 1, internal, target.width, target.height);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_NONE);
-    glGenFramebuffers(1, &depth_fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_);
-    glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_texture_, 0);
+    depth_fbo_ = gl::Framebuffer::create();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_.id());
+    glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_texture_.id(), 0);
     glDrawBuffer(GL_NONE);
     const GLenum status = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-      throw Error(ExitCode::unsupported, "line pass: depth copy framebuffer incomplete (status 0x" +
-                                             std::to_string(status) + ")");
+      throw Error(ExitCode::unsupported,
+                  "glCheckFramebufferStatus(line pass depth copy): " + gl::framebuffer_status_name(status));
     }
     depth_width_ = target.width;
     depth_height_ = target.height;
@@ -61,7 +54,7 @@ void LinePass::copy_depth(const scene::TargetSpec& target) {
   // A multisample depth is resolved to one of each pixel's samples; the 3x3
   // window in the test absorbs the difference between samples.
   glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(bound));
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_.id());
   glBlitFramebuffer(0, 0, target.width, target.height, 0, 0, target.width, target.height, GL_DEPTH_BUFFER_BIT,
                     GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(bound));
@@ -80,7 +73,7 @@ void LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& came
   for (const auto* list : {&lines.creases, &lines.silhouettes, &lines.boundaries}) {
     for (const models::Segment& s : *list) points.insert(points.end(), {s.a, s.b});
   }
-  glBindBuffer(GL_ARRAY_BUFFER, vertices_);
+  glBindBuffer(GL_ARRAY_BUFFER, vertices_.id());
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(points.size() * sizeof(glm::vec3)), points.data(), GL_STREAM_DRAW);
 
   GLboolean depth_was_enabled = glIsEnabled(GL_DEPTH_TEST), blend_was_enabled = glIsEnabled(GL_BLEND);
@@ -102,9 +95,9 @@ void LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& came
   program_.set("u_bias", float(style.depth_bias * (camera.far_plane - camera.near_plane)));
   program_.set("u_depth", 0);
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, depth_test ? depth_texture_ : 0);
+  glBindTexture(GL_TEXTURE_2D, depth_test ? depth_texture_.id() : 0);
 
-  glBindVertexArray(vao_);
+  glBindVertexArray(vao_.id());
   GLint first = 0;
   const auto draw_class = [&](std::size_t count, float width) {
     if (count > 0 && width > 0.0f) {

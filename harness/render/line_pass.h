@@ -32,6 +32,7 @@
 #include <glm/glm.hpp>
 
 #include "harness/gl/gl.h"
+#include "harness/gl/gl_object.h"
 #include "harness/scene/camera.h"
 #include "harness/render/program.h"
 #include "harness/render/render_target.h"
@@ -49,10 +50,9 @@ struct LineStyle {
 
 class LinePass {
  public:
+  // Its program, vertex array, buffer, and the depth copy's texture and
+  // framebuffer are owned from their creation. Move-only.
   LinePass();
-  ~LinePass();
-  LinePass(const LinePass&) = delete;
-  LinePass& operator=(const LinePass&) = delete;
 
   // Draws into the framebuffer bound for drawing (the render target after the
   // surface pass: its depth is the surface to test against), whose size and
@@ -64,8 +64,10 @@ class LinePass {
  private:
   void copy_depth(const scene::TargetSpec& target);
   Program program_;
-  GLuint vao_ = 0, vertices_ = 0;
-  GLuint depth_texture_ = 0, depth_fbo_ = 0;
+  gl::VertexArray vao_;
+  gl::Buffer vertices_;
+  gl::Texture depth_texture_;
+  gl::Framebuffer depth_fbo_;
   int depth_width_ = 0, depth_height_ = 0;
   scene::DepthFormat depth_format_ = scene::DepthFormat::none;
 };

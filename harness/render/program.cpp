@@ -27,18 +27,16 @@ std::string info_log(GLuint object, bool is_program) {
   return std::string(log.data());
 }
 
-GLuint compile(GLenum stage, const std::string& source, const std::string& program, const char* stage_name) {
-  const GLuint s = glCreateShader(stage);
+gl::Shader compile(GLenum stage, const std::string& source, const std::string& program, const char* stage_name) {
+  gl::Shader s = gl::Shader::create(stage);
   const char* text = source.c_str();
-  glShaderSource(s, 1, &text, nullptr);
-  glCompileShader(s);
+  glShaderSource(s.id(), 1, &text, nullptr);
+  glCompileShader(s.id());
   GLint ok = GL_FALSE;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  glGetShaderiv(s.id(), GL_COMPILE_STATUS, &ok);
   if (!ok) {
-    const std::string log = info_log(s, false);
-    glDeleteShader(s);
     throw Error(ExitCode::internal, "glCompileShader(" + std::string(stage_name) + ") of program '" + program +
-                                        "' failed:\n" + log);
+                                        "' failed:\n" + info_log(s.id(), false));
   }
   return s;
 }
@@ -46,61 +44,31 @@ GLuint compile(GLenum stage, const std::string& source, const std::string& progr
 }  // namespace
 
 Program::Program(const ProgramSources& sources) : name_(sources.name) {
-  std::vector<GLuint> shaders;
-  try {
-    shaders.push_back(compile(GL_VERTEX_SHADER, sources.vertex, name_, "vertex"));
-    if (!sources.geometry.empty()) {
-      shaders.push_back(compile(GL_GEOMETRY_SHADER, sources.geometry, name_, "geometry"));
-    }
-    shaders.push_back(compile(GL_FRAGMENT_SHADER, sources.fragment, name_, "fragment"));
-  } catch (...) {
-    for (GLuint s : shaders) glDeleteShader(s);
-    throw;
+  std::vector<gl::Shader> shaders;
+  shaders.push_back(compile(GL_VERTEX_SHADER, sources.vertex, name_, "vertex"));
+  if (!sources.geometry.empty()) {
+    shaders.push_back(compile(GL_GEOMETRY_SHADER, sources.geometry, name_, "geometry"));
   }
-  id_ = glCreateProgram();
-  for (GLuint s : shaders) glAttachShader(id_, s);
-  glLinkProgram(id_);
-  for (GLuint s : shaders) {
-    glDetachShader(id_, s);
-    glDeleteShader(s);
-  }
+  shaders.push_back(compile(GL_FRAGMENT_SHADER, sources.fragment, name_, "fragment"));
+  gl::ProgramObject program = gl::ProgramObject::create();
+  for (const gl::Shader& s : shaders) glAttachShader(program.id(), s.id());
+  glLinkProgram(program.id());
+  for (const gl::Shader& s : shaders) glDetachShader(program.id(), s.id());
   GLint ok = GL_FALSE;
-  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
+  glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
   if (!ok) {
-    const std::string log = info_log(id_, true);
-    glDeleteProgram(id_);
-    id_ = 0;
-    throw Error(ExitCode::internal, "glLinkProgram of program '" + name_ + "' failed:\n" + log);
+    throw Error(ExitCode::internal, "glLinkProgram of program '" + name_ + "' failed:\n" + info_log(program.id(), true));
   }
   check_errors(("building program " + name_).c_str());
+  program_ = std::move(program);
 }
 
-Program::~Program() {
-  if (id_ && glDeleteProgram) glDeleteProgram(id_);
-}
-
-Program::Program(Program&& other) noexcept
-    : id_(other.id_), name_(std::move(other.name_)), locations_(std::move(other.locations_)) {
-  other.id_ = 0;
-}
-
-Program& Program::operator=(Program&& other) noexcept {
-  if (this != &other) {
-    if (id_) glDeleteProgram(id_);
-    id_ = other.id_;
-    name_ = std::move(other.name_);
-    locations_ = std::move(other.locations_);
-    other.id_ = 0;
-  }
-  return *this;
-}
-
-void Program::use() const { glUseProgram(id_); }
+void Program::use() const { glUseProgram(program_.id()); }
 
 GLint Program::location(const std::string& uniform) const {
   auto it = locations_.find(uniform);
   if (it != locations_.end()) return it->second;
-  const GLint loc = glGetUniformLocation(id_, uniform.c_str());
+  const GLint loc = glGetUniformLocation(program_.id(), uniform.c_str());
   locations_.emplace(uniform, loc);
   return loc;
 }

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "harness/gl/gl.h"
+#include "harness/gl/gl_object.h"
 
 namespace gooch::render {
 
@@ -22,15 +23,12 @@ struct ProgramSources {
 
 class Program {
  public:
+  // Compiles and links; the shaders and the program are owned from the call
+  // that makes them, so a compile or link failure leaks nothing. Move-only.
   explicit Program(const ProgramSources& sources);
-  ~Program();
-  Program(Program&& other) noexcept;
-  Program& operator=(Program&& other) noexcept;
-  Program(const Program&) = delete;
-  Program& operator=(const Program&) = delete;
 
   void use() const;
-  GLuint id() const { return id_; }
+  GLuint id() const { return program_.id(); }
   const std::string& name() const { return name_; }
   GLint location(const std::string& uniform) const;
 
@@ -45,7 +43,7 @@ class Program {
   void set(const std::string& uniform, const float* values, int count) const;  // float array
 
  private:
-  GLuint id_ = 0;
+  gl::ProgramObject program_;
   std::string name_;
   mutable std::unordered_map<std::string, GLint> locations_;
 };

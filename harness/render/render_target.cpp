@@ -23,29 +23,17 @@ GLenum color_internal(scene::ColorFormat f) {
 }
 GLenum depth_internal(scene::DepthFormat f) { return f == scene::DepthFormat::d32f ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24; }
 
-const char* framebuffer_status_name(GLenum s) {
-  switch (s) {
-    case GL_FRAMEBUFFER_UNDEFINED: return "GL_FRAMEBUFFER_UNDEFINED";
-    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT: return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT";
-    case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT: return "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT";
-    case GL_FRAMEBUFFER_UNSUPPORTED: return "GL_FRAMEBUFFER_UNSUPPORTED";
-    case GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE: return "GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE";
-    default: return "unknown framebuffer status";
-  }
-}
-
 void check_complete(const char* which) {
   const GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (s != GL_FRAMEBUFFER_COMPLETE) {
     throw Error(ExitCode::unsupported, std::string("glCheckFramebufferStatus(") + which + "): " +
-                                           framebuffer_status_name(s));
+                                           gl::framebuffer_status_name(s));
   }
 }
 
-GLuint make_renderbuffer(GLenum internal, int samples, int w, int h, const char* what) {
-  GLuint rb = 0;
-  glGenRenderbuffers(1, &rb);
-  glBindRenderbuffer(GL_RENDERBUFFER, rb);
+gl::Renderbuffer make_renderbuffer(GLenum internal, int samples, int w, int h, const char* what) {
+  gl::Renderbuffer rb = gl::Renderbuffer::create();
+  glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
   if (samples > 1) {
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, internal, w, h);
   } else {
@@ -83,60 +71,40 @@ void validate_target_spec(const scene::TargetSpec& spec) {
 RenderTarget::RenderTarget(const scene::TargetSpec& spec) : spec_(spec) {
   validate_target_spec(spec);
   check_errors("before creating the render target");
-  try {
-    const GLenum color = color_internal(spec.color);
-    glGenFramebuffers(1, &resolve_fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-    resolve_color_ = make_renderbuffer(color, 1, spec.width, spec.height, "glRenderbufferStorage(colour)");
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_);
-    if (spec.samples > 1) {
-      glGenFramebuffers(1, &draw_fbo_);
-      glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-      draw_color_ = make_renderbuffer(color, spec.samples, spec.width, spec.height,
-                                      "glRenderbufferStorageMultisample(colour)");
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, draw_color_);
-    } else {
-      draw_fbo_ = resolve_fbo_;
-    }
-    if (spec.depth != scene::DepthFormat::none) {
-      draw_depth_ = make_renderbuffer(depth_internal(spec.depth), spec.samples, spec.width, spec.height,
-                                      "glRenderbufferStorage(depth)");
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, draw_depth_);
-    }
-    check_complete(spec.samples > 1 ? "multisample framebuffer" : "framebuffer");
-    if (spec.samples > 1) {
-      glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-      check_complete("resolve framebuffer");
-    }
-    check_errors("creating the render target");
-  } catch (...) {
-    release();
-    throw;
+  const GLenum color = color_internal(spec.color);
+  resolve_fbo_ = gl::Framebuffer::create();
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.id());
+  resolve_color_ = make_renderbuffer(color, 1, spec.width, spec.height, "glRenderbufferStorage(colour)");
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_.id());
+  if (spec.samples > 1) {
+    multisample_fbo_ = gl::Framebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, multisample_fbo_.id());
+    multisample_color_ = make_renderbuffer(color, spec.samples, spec.width, spec.height,
+                                           "glRenderbufferStorageMultisample(colour)");
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, multisample_color_.id());
   }
-}
-
-RenderTarget::~RenderTarget() { release(); }
-
-void RenderTarget::release() {
-  if (!glDeleteFramebuffers) return;
-  if (draw_fbo_ && draw_fbo_ != resolve_fbo_) glDeleteFramebuffers(1, &draw_fbo_);
-  if (resolve_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
-  GLuint rbs[] = {draw_color_, draw_depth_, resolve_color_};
-  for (GLuint rb : rbs) {
-    if (rb) glDeleteRenderbuffers(1, &rb);
+  if (spec.depth != scene::DepthFormat::none) {
+    depth_ = make_renderbuffer(depth_internal(spec.depth), spec.samples, spec.width, spec.height,
+                               "glRenderbufferStorage(depth)");
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
   }
-  draw_fbo_ = resolve_fbo_ = draw_color_ = draw_depth_ = resolve_color_ = 0;
+  check_complete(spec.samples > 1 ? "multisample framebuffer" : "framebuffer");
+  if (spec.samples > 1) {
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.id());
+    check_complete("resolve framebuffer");
+  }
+  check_errors("creating the render target");
 }
 
 void RenderTarget::bind_for_drawing() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer());
   glViewport(0, 0, spec_.width, spec_.height);
 }
 
 void RenderTarget::resolve() const {
   if (spec_.samples <= 1) return;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, multisample_fbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.id());
   glBlitFramebuffer(0, 0, spec_.width, spec_.height, 0, 0, spec_.width, spec_.height, GL_COLOR_BUFFER_BIT,
                     GL_NEAREST);
   check_errors("glBlitFramebuffer (MSAA resolve)");
@@ -144,7 +112,7 @@ void RenderTarget::resolve() const {
 
 void RenderTarget::read(GLenum type, void* out) const {
   resolve();
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.id());
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, spec_.width, spec_.height, GL_RGBA, type, out);

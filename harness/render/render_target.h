@@ -7,6 +7,7 @@
 // image, flipped to a top-left origin.
 
 #include "harness/gl/gl.h"
+#include "harness/gl/gl_object.h"
 #include "harness/image/image.h"
 #include "harness/scene/target_spec.h"
 
@@ -19,10 +20,9 @@ void validate_target_spec(const scene::TargetSpec& spec);
 
 class RenderTarget {
  public:
+  // Every framebuffer and renderbuffer is owned from its creation: a spec GL
+  // rejects half-way (an incomplete framebuffer) leaks nothing. Move-only.
   explicit RenderTarget(const scene::TargetSpec& spec);
-  ~RenderTarget();
-  RenderTarget(const RenderTarget&) = delete;
-  RenderTarget& operator=(const RenderTarget&) = delete;
 
   const scene::TargetSpec& spec() const { return spec_; }
   // Binds the framebuffer that draws go to, and sets the viewport.
@@ -33,16 +33,14 @@ class RenderTarget {
   ImageF read_float() const;
   Image8 read_8bit() const;
 
-  // Number of GL framebuffers and renderbuffers/textures this target owns
-  // (the render plan's tests check that one sample allocates no multisample storage).
-  int multisample_attachments() const { return spec_.samples > 1 ? (spec_.depth == scene::DepthFormat::none ? 1 : 2) : 0; }
-
  private:
   void read(GLenum type, void* out) const;
-  void release();
+  // Where draws go: the multisample framebuffer, or at one sample the
+  // resolved one itself.
+  GLuint draw_framebuffer() const { return multisample_fbo_ ? multisample_fbo_.id() : resolve_fbo_.id(); }
   scene::TargetSpec spec_;
-  GLuint draw_fbo_ = 0, resolve_fbo_ = 0;
-  GLuint draw_color_ = 0, draw_depth_ = 0, resolve_color_ = 0;
+  gl::Framebuffer resolve_fbo_, multisample_fbo_;  // multisample_fbo_ only with samples > 1
+  gl::Renderbuffer resolve_color_, multisample_color_, depth_;
 };
 
 }  // namespace gooch::render

@@ -3,20 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 #include "harness/core/error.h"
-#include "harness/gl/gl.h"
-#include "harness/render/lighting_binding.h"
-#include "harness/render/program.h"
-#include "harness/render/render_target.h"
-#include "harness/render/shader_source.h"
 
 namespace gooch::stress {
 
 using lighting::AnyParams;
 using lighting::Color;
-using namespace gooch::gl;
 
 namespace {
 
@@ -43,10 +36,10 @@ double highest_exponent(const AnyParams& params) {
 }
 
 // CPU throws for what the model rejects; anything else is a failure.
-bool rejects_with_input_error(const AnyParams& params, bool gl, GlShadeProbe* probe) {
+bool rejects_with_input_error(const AnyParams& params, bool gl, render::ShadeProbe* probe) {
   try {
     if (gl) {
-      probe->evaluate(params, {ShadingSample{}});
+      evaluate_on_gl(*probe, params, {ShadingSample{}});
     } else {
       guarded_shade(params, {0, 0, 1}, {0, 0, 1}, {0, 0, 1});
     }
@@ -128,80 +121,15 @@ StressResult stress_model_cpu(const AnyParams& defaults, const LightingStressOpt
   return make_result("lighting." + model + ".cpu", evaluations, worst, 0.0, note);
 }
 
-struct GlShadeProbe::State {
-  std::map<std::string, std::unique_ptr<render::Program>> programs;
-  GLuint textures[3] = {0, 0, 0};
-  GLuint vao = 0;
-};
-
-GlShadeProbe::GlShadeProbe() : state_(std::make_unique<State>()) {
-  glGenTextures(3, state_->textures);
-  glGenVertexArrays(1, &state_->vao);
-  check_errors("creating the stress probe");
+std::vector<glm::vec4> evaluate_on_gl(render::ShadeProbe& probe, const AnyParams& params,
+                                      const std::vector<ShadingSample>& samples) {
+  std::vector<render::ShadeInput> inputs;
+  inputs.reserve(samples.size());
+  for (const ShadingSample& s : samples) inputs.push_back({s.n, s.l, s.v});
+  return probe.evaluate(params, inputs, render::ProbeInputs::guarded);
 }
 
-GlShadeProbe::~GlShadeProbe() {
-  glDeleteTextures(3, state_->textures);
-  glDeleteVertexArrays(1, &state_->vao);
-}
-
-std::vector<glm::vec4> GlShadeProbe::evaluate(const AnyParams& params, const std::vector<ShadingSample>& samples) {
-  const lighting::ModelInfo& info = lighting::model_info(params);
-  auto& program = state_->programs[std::string(info.name)];
-  if (!program) {
-    const std::map<std::string, std::string> aliases{{"MODEL", std::string(info.glsl_file)}};
-    program = std::make_unique<render::Program>(render::ProgramSources{
-        "stress_probe[" + std::string(info.glsl_file) + "]",
-        render::compose_shader("harness/render/shaders/shade_probe.vert"), "",
-        render::compose_shader("harness/stress/shaders/stress_probe.frag", {}, aliases)});
-  }
-  render::bind_model_params(*program, params);
-  program->set("two_light_pass", 0);  // both terms in one evaluation, as the CPU twin
-
-  const int count = int(samples.size());
-  const int width = std::min(count, 1024);
-  const int height = (count + width - 1) / width;
-  const std::size_t texels = std::size_t(width) * std::size_t(height);
-  std::vector<glm::vec4> inputs[3];
-  for (auto& in : inputs) in.assign(texels, glm::vec4(0.0f, 0.0f, 1.0f, 0.0f));
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    inputs[0][i] = glm::vec4(samples[i].n, 0.0f);
-    inputs[1][i] = glm::vec4(samples[i].l, 0.0f);
-    inputs[2][i] = glm::vec4(samples[i].v, 0.0f);
-  }
-  const char* samplers[3] = {"u_normals", "u_lights", "u_views"};
-  for (int t = 0; t < 3; ++t) {
-    glActiveTexture(GLenum(GL_TEXTURE0 + t));
-    glBindTexture(GL_TEXTURE_2D, state_->textures[t]);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, inputs[t].data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    program->set(samplers[t], t);
-  }
-  check_errors("uploading the stress probe inputs");
-
-  render::RenderTarget target({width, height, scene::ColorFormat::rgba32f, scene::DepthFormat::none, 1});
-  target.bind_for_drawing();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
-  glBindVertexArray(state_->vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
-  check_errors(("drawing " + program->name()).c_str());
-  const ImageF image = target.read_float();
-  glActiveTexture(GL_TEXTURE0);
-
-  // Readback is top-left; input texel (x, y) is GL row y from the bottom.
-  std::vector<glm::vec4> out(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const int x = int(i % std::size_t(width)), y = height - 1 - int(i / std::size_t(width));
-    out[i] = {image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2), image.at(x, y, 3)};
-  }
-  return out;
-}
-
-StressResult stress_model_gl(GlShadeProbe& probe, const AnyParams& defaults, const LightingStressOptions& options) {
+StressResult stress_model_gl(render::ShadeProbe& probe, const AnyParams& defaults, const LightingStressOptions& options) {
   const std::string model(lighting::model_name(defaults));
   SampleSource source(options.seed);
   SampleSource nudges(options.seed ^ 0x5eedULL);
@@ -218,7 +146,7 @@ StressResult stress_model_gl(GlShadeProbe& probe, const AnyParams& defaults, con
     }
     const bool main = variant.label == "defaults";
     const std::vector<ShadingSample> samples = make_samples(source, main ? options.samples : options.variant_samples);
-    const std::vector<glm::vec4> gl_out = probe.evaluate(variant.params, samples);
+    const std::vector<glm::vec4> gl_out = evaluate_on_gl(probe, variant.params, samples);
     // Errors are scaled to the reported (defaults') tolerance.
     const double scale = tolerance / agreement_tolerance(variant.params);
     for (std::size_t i = 0; i < samples.size(); ++i) {

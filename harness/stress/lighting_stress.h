@@ -19,8 +19,9 @@
 // the case's note.
 
 #include <cstdint>
-#include <memory>
+#include <vector>
 
+#include "harness/render/shade_probe.h"
 #include "harness/stress/shading_inputs.h"
 #include "harness/stress/stress_result.h"
 
@@ -50,28 +51,17 @@ double neighbourhood_excess(const lighting::AnyParams& params, const glm::dvec3&
 // count as passing only if they throw gooch::Error(ExitCode::input).
 StressResult stress_model_cpu(const lighting::AnyParams& defaults, const LightingStressOptions& options);
 
-// Evaluates GLSL shade() (after the surface passes' guard) on samples, in
-// one draw of a float target; needs a current GL context.
-class GlShadeProbe {
- public:
-  GlShadeProbe();
-  ~GlShadeProbe();
-  GlShadeProbe(const GlShadeProbe&) = delete;
-  GlShadeProbe& operator=(const GlShadeProbe&) = delete;
-  // RGBA per sample, in order. Throws what bind_model_params throws.
-  std::vector<glm::vec4> evaluate(const lighting::AnyParams& params, const std::vector<ShadingSample>& samples);
-
- private:
-  struct State;
-  std::unique_ptr<State> state_;
-};
+// GLSL shade() after the surface passes' guard, on samples, through the
+// shade probe (harness/render/shade_probe.h); needs a current GL context.
+std::vector<glm::vec4> evaluate_on_gl(render::ShadeProbe& probe, const lighting::AnyParams& params,
+                                      const std::vector<ShadingSample>& samples);
 
 // "lighting.<model>.gl": the main batch and every variant through the GLSL
 // twin; error = range violation everywhere (alpha too), and for valid
 // samples of in-range variants the GL-vs-CPU difference (see the file
 // comment); tolerance agreement_tolerance() of each variant, reported as the
 // defaults' one (errors are scaled to it).
-StressResult stress_model_gl(GlShadeProbe& probe, const lighting::AnyParams& defaults,
+StressResult stress_model_gl(render::ShadeProbe& probe, const lighting::AnyParams& defaults,
                              const LightingStressOptions& options);
 
 }  // namespace gooch::stress

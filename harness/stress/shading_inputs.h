@@ -42,7 +42,8 @@ class SampleSource {
 std::vector<ShadingSample> make_samples(SampleSource& source, std::size_t count);
 
 // What the shading passes feed a model: every vector through
-// safe_normalize (fallback +z), the CPU twin of stress_probe.frag's guard.
+// safe_normalize (fallback +z), the CPU twin of the guard in
+// harness/render/shaders/shade_probe.frag (GUARD_INPUTS).
 lighting::Color guarded_shade(const lighting::AnyParams& params, const glm::dvec3& n, const glm::dvec3& l,
                               const glm::dvec3& v);
 

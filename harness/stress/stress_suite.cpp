@@ -1,5 +1,7 @@
 #include "harness/stress/stress_suite.h"
 
+#include <memory>
+
 #include "harness/stress/geometry_stress.h"
 #include "harness/stress/lighting_stress.h"
 
@@ -47,13 +49,13 @@ std::vector<StressResult> run_stress(const StressOptions& options,
   lighting_options.seed = options.seed;
   lighting_options.samples = options.quick ? (std::size_t(1) << 20) : (std::size_t(1) << 22);
   lighting_options.variant_samples = options.quick ? (std::size_t(1) << 14) : (std::size_t(1) << 16);
-  std::unique_ptr<GlShadeProbe> probe;
+  std::unique_ptr<render::ShadeProbe> probe;
   for (const lighting::ModelInfo& m : lighting::model_list()) {
     const lighting::AnyParams defaults = lighting::default_params(m.name);
     const std::string base = "lighting." + std::string(m.name);
     if (selected(options.filter, base + ".cpu")) keep(stress_model_cpu(defaults, lighting_options));
     if (options.gl && selected(options.filter, base + ".gl")) {
-      if (!probe) probe = std::make_unique<GlShadeProbe>();
+      if (!probe) probe = std::make_unique<render::ShadeProbe>();
       keep(stress_model_gl(*probe, defaults, lighting_options));
     }
   }

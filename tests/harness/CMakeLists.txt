@@ -1,6 +1,7 @@
 gooch_add_test_binary(harness GL
   SOURCES
     gl/context_test.cpp
+    gl/gl_object_test.cpp
     render/render_target_test.cpp
     render/shader_source_test.cpp
     render/line_pass_test.cpp

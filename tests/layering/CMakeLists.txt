@@ -37,3 +37,12 @@ add_test(NAME layering.compare-alone
                  --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
 set_tests_properties(layering.compare-alone PROPERTIES LABELS unit TIMEOUT 600
   ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2")
+
+# No GL object without an owner (harness/gl/gl_object.h): no glGen*/glCreate*
+# outside the owners, and the check fails on a made-up raw glGenTextures.
+add_test(NAME gl.owners COMMAND ${CMAKE_COMMAND} -DROOT=${root} -P ${root}/cmake/check_gl_owners.cmake)
+set_tests_properties(gl.owners PROPERTIES LABELS unit)
+add_test(NAME gl.owners-detects-a-raw-object
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/raw_gl_object -P ${root}/cmake/check_gl_owners.cmake)
+set_tests_properties(gl.owners-detects-a-raw-object PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "harness/render/raw.cpp: creates a GL object without an owner .*glGenTextures\\(1, &texture\\)")

@@ -16,6 +16,7 @@
 #include "harness/render/gpu_mesh.h"
 #include "harness/render/lighting_binding.h"
 #include "harness/render/render_target.h"
+#include "harness/render/shade_probe.h"
 #include "harness/render/surface_pass.h"
 #include "lighting/models.h"
 #include "models/mesh.h"
@@ -98,14 +99,16 @@ TEST_F(GlLightingTwins, ShadeProbeAgreesWithCpuOnADenseSweep) {
       for (const Vec3& v : views) inputs.push_back({glm::vec3(n), glm::vec3(l), glm::vec3(v)});
     }
   }
+  ShadeProbe probe;
   for (const TwinCase& c : twin_cases()) {
-    const std::vector<glm::vec3> gpu = shade_on_gpu(c.params, inputs);
+    const std::vector<glm::vec4> gpu = probe.evaluate(c.params, inputs);
     ASSERT_EQ(gpu.size(), inputs.size());
     WorstError worst;
     for (size_t i = 0; i < inputs.size(); ++i) {
       // The CPU sees the float inputs the GPU saw, so only arithmetic differs.
       const Color cpu = lighting::shade(c.params, as_double(inputs[i].n), as_double(inputs[i].l), as_double(inputs[i].v));
-      worst.update(max_channel_error(Color(gpu[i]), cpu), "input " + std::to_string(i) + " " +
+      EXPECT_EQ(gpu[i].w, 1.0f) << c.label << " input " << i;
+      worst.update(max_channel_error(Color(glm::vec3(gpu[i])), cpu), "input " + std::to_string(i) + " " +
                                                               describe("n", inputs[i].n) + " " +
                                                               describe("l", inputs[i].l) + " " +
                                                               describe("v", inputs[i].v));

@@ -99,13 +99,13 @@ TEST_F(GlStress, ProbeWritesNanFaithfullyToTheFloatTarget) {
   // model that returned NaN must be seen as NaN. normal_probe-like models
   // are not registered, so use the guard's own fallback: a NaN normal gives
   // the +z fallback, i.e. a finite value equal to the CPU's.
-  GlShadeProbe probe;
+  render::ShadeProbe probe;
   ShadingSample s;
   s.n = glm::vec3(std::numeric_limits<float>::quiet_NaN());
   s.l = glm::vec3(0.0f, 0.0f, 1.0f);
   s.v = glm::vec3(0.0f, 0.0f, 1.0f);
   const lighting::AnyParams p = lighting::default_params("lambert");
-  const glm::vec4 g = probe.evaluate(p, {s}).at(0);
+  const glm::vec4 g = evaluate_on_gl(probe, p, {s}).at(0);
   const lighting::Color c = guarded_shade(p, glm::dvec3(s.n), {0, 0, 1}, {0, 0, 1});
   EXPECT_NEAR(g.x, c.x, 1e-6);
   EXPECT_EQ(g.w, 1.0f);
