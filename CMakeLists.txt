@@ -47,7 +47,7 @@ gooch_layer(models   models            GL_FREE OIIO_FREE  USES core)        # me
 gooch_layer(scene    harness/scene     GL_FREE OIIO_FREE  USES models lighting core)  # camera, target and colour formats
 gooch_layer(gl       harness/gl                           USES core)        # contexts and entry points
 gooch_layer(render   harness/render                       USES gl scene image lighting models core)  # GL passes
-gooch_layer(suite    harness/suite     GL_FREE OIIO_FREE  USES scene compare lighting core)  # suite files
+gooch_layer(suite    harness/suite     GL_FREE OIIO_FREE  USES scene compare lighting models core)  # suite files
 gooch_layer(truth    harness/truth     GL_FREE OIIO_FREE  USES scene image lighting models core)  # CPU ground truth
 gooch_layer(report   harness/report    GL_FREE OIIO_FREE  USES compare core)  # JSON, JUnit, HTML, console
 gooch_layer(runner   harness/runner                       USES suite report render truth image_io)  # check, bless, render

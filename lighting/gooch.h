@@ -15,6 +15,7 @@
 #include <span>
 #include <string_view>
 
+#include "lighting/field_range.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
@@ -48,8 +49,8 @@ const CoolWarmPreset* find_cool_warm_preset(std::string_view name);
 struct GoochParams {
   // Defaults: b, y, alpha, beta from kCoolWarmDefault (McReynolds and
   // Blythe, above); ks = 1, exponent 30 our choice (SIG98 gives no exponent).
-  // Ranges: kd in [0,1]^3, b, y, alpha, beta, ks in [0,1], exponent in
-  // [0, 1e4]; ks = 0 turns highlights off.
+  // Ranges: in visit() (the one place; the suite reader enforces them);
+  // ks = 0 turns highlights off.
   Color kd{0.75, 0.75, 0.75};
   double b = kCoolWarmDefault.b;
   double y = kCoolWarmDefault.y;
@@ -60,13 +61,13 @@ struct GoochParams {
 
   template <typename F>
   void visit(F&& f) {
-    f("kd", kd);
-    f("b", b);
-    f("y", y);
-    f("alpha", alpha);
-    f("beta", beta);
-    f("ks", ks);
-    f("exponent", exponent);
+    field(f, "kd", kd, kUnitRange);
+    field(f, "b", b, kUnitRange);
+    field(f, "y", y, kUnitRange);
+    field(f, "alpha", alpha, kUnitRange);
+    field(f, "beta", beta, kUnitRange);
+    field(f, "ks", ks, kUnitRange);
+    field(f, "exponent", exponent, kExponentRange);
   }
 };
 

@@ -15,7 +15,8 @@ namespace gooch::lighting {
 // (C's pow agrees; GLSL's pow leaves it undefined, hence the twin's branch).
 // Not gated on l.n > 0: the term stays continuous at the terminator, and with
 // the SIG98 light (perpendicular to the gaze) r.v <= 0 on the unlit side.
-// Range: exponent in [0, 1e4]; a negative exponent counts as 0.
+// Range: kExponentRange (lighting/field_range.h), enforced where suites are
+// read; a negative exponent still counts as 0 here.
 inline double phong_highlight(const Vec3& n, const Vec3& l, const Vec3& v, double exponent) {
   const Vec3 r = 2.0 * glm::dot(n, l) * n - l;
   const double rv = std::max(0.0, glm::dot(r, v));

@@ -4,22 +4,24 @@
 // "Every normal facing away from the light gets one constant colour": the
 // baseline the paper improves on. GLSL twin: lighting/lambert.glsl.
 
+#include "lighting/field_range.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
 
 struct LambertParams {
   // Defaults: a mid-grey object, ambient 0.1 (our choice; SIG98 gives no
-  // value for eq. 1). Ranges: kd in [0,1]^3, ka in [0,1].
+  // value for eq. 1). Ranges: in visit().
   Color kd{0.75, 0.75, 0.75};
   double ka = 0.1;
 
-  // Every field by name: GLSL uniforms (lambert.kd, lambert.ka), suite
-  // parameters and content hashes all walk this one list.
+  // Every field by name with its range: GLSL uniforms (lambert.kd,
+  // lambert.ka), suite parameters (ranges enforced), the documentation's
+  // table and content hashes all walk this one list (lighting/field_range.h).
   template <typename F>
   void visit(F&& f) {
-    f("kd", kd);
-    f("ka", ka);
+    field(f, "kd", kd, kUnitRange);
+    field(f, "ka", ka, kUnitRange);
   }
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "harness/core/error.h"
@@ -22,6 +23,21 @@ double unit_random(std::mt19937& engine) { return double(engine()) / 4294967296.
 double wrap(double s, int n) { return s - double(n) * std::floor(s / double(n)); }
 
 }  // namespace
+
+std::string MetalParams::cross_field_error() const {
+  std::ostringstream s;
+  if (stripe_min > stripe_max) {
+    s << "stripe_min = " << stripe_min << " is above stripe_max = " << stripe_max;
+    return s.str();
+  }
+  const double length = glm::length(axis);
+  if (length != 0.0 && !(length >= kMinMetalAxisLength)) {
+    s << "axis: length " << length << " is below " << kMinMetalAxisLength
+      << " (give a longer axis, or [0, 0, 0] for y): float shading cannot normalise it";
+    return s.str();
+  }
+  return "";
+}
 
 std::vector<double> metal_stripe_table(const MetalParams& p) {
   if (p.stripe_count < 1 || p.stripe_count > kMaxMetalStripes) {

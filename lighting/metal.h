@@ -34,14 +34,19 @@
 // std::uniform_real_distribution is not portable across standard libraries),
 // and sent to GLSL as the uniform float array metal_stripes[].
 
+#include <string>
 #include <vector>
 
+#include "lighting/field_range.h"
 #include "lighting/gooch.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
 
 inline constexpr int kMaxMetalStripes = 64;  // = the GLSL array size in metal.glsl
+// Each component of the milling axis (any length works; see MetalParams).
+inline constexpr FieldRange kMetalAxisRange{-1e3, 1e3};
+inline constexpr double kMinMetalAxisLength = 1e-3;
 
 enum MetalVariant : int {
   metal_sig98 = 0,  // random stripes in [stripe_min, stripe_max], the one nearest the light white
@@ -53,9 +58,10 @@ struct MetalParams {
   // ks = 0.3 and exponent 40 (ITI: "about 0.3", "30-50"); seed 1998, a
   // y-up milling axis, white tint and no cool-to-warm shift are our choice;
   // the shift's b, y, alpha, beta are lighting/gooch.h's defaults (kCoolWarmDefault).
-  // Ranges: stripe_count in [1, 64]; 0 <= stripe_min <= stripe_max <= 1;
-  // kd in [0,1]^3; cool_warm_shift, b, y, alpha, beta, ks in [0,1];
-  // exponent in [0, 1e4]; axis nonzero (a zero axis means y).
+  // Ranges: in visit(), and (cross_field_error) stripe_min <= stripe_max;
+  // the axis either zero (meaning y) or at least 1e-3 long, since a shorter
+  // one underflows float's squared length in the GLSL twin, which would then
+  // fall back on y where the double reference does not.
   int variant = metal_sig98;
   Vec3 axis{0.0, 1.0, 0.0};
   int stripe_count = 20;
@@ -76,24 +82,29 @@ struct MetalParams {
 
   template <typename F>
   void visit(F&& f) {
-    f("variant", variant);
-    f("axis", axis);
-    f("stripe_count", stripe_count);
-    f("seed", seed);
-    f("stripe_min", stripe_min);
-    f("stripe_max", stripe_max);
-    f("white_stripe", white_stripe);
-    f("iti_bias", iti_bias);
-    f("iti_scale", iti_scale);
-    f("kd", kd);
-    f("cool_warm_shift", cool_warm_shift);
-    f("b", b);
-    f("y", y);
-    f("alpha", alpha);
-    f("beta", beta);
-    f("ks", ks);
-    f("exponent", exponent);
+    field(f, "variant", variant, {0, 1});
+    field(f, "axis", axis, kMetalAxisRange);
+    field(f, "stripe_count", stripe_count, {1, kMaxMetalStripes});
+    field(f, "seed", seed, {0, 2147483647});
+    field(f, "stripe_min", stripe_min, kUnitRange);
+    field(f, "stripe_max", stripe_max, kUnitRange);
+    field(f, "white_stripe", white_stripe);
+    field(f, "iti_bias", iti_bias, {-1.0, 1.0});
+    field(f, "iti_scale", iti_scale, {0.0, 2.0});
+    field(f, "kd", kd, kUnitRange);
+    field(f, "cool_warm_shift", cool_warm_shift, kUnitRange);
+    field(f, "b", b, kUnitRange);
+    field(f, "y", y, kUnitRange);
+    field(f, "alpha", alpha, kUnitRange);
+    field(f, "beta", beta, kUnitRange);
+    field(f, "ks", ks, kUnitRange);
+    field(f, "exponent", exponent, kExponentRange);
   }
+
+  // What the per-field ranges cannot say: the rule, and the first way the
+  // fields break it (empty when they agree).
+  static constexpr const char* cross_field_rule = "stripe_min <= stripe_max; axis zero (meaning y) or at least 1e-3 long";
+  std::string cross_field_error() const;
 };
 
 // The stripe_count table entries in [0,1], before the white stripe.

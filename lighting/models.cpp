@@ -1,6 +1,8 @@
 #include "lighting/models.h"
 
 #include <array>
+#include <cmath>
+#include <sstream>
 #include <type_traits>
 #include <utility>
 
@@ -86,6 +88,100 @@ std::vector<std::string> field_names(const AnyParams& params) {
   AnyParams copy = params;
   visit_fields(copy, [&](const char* name, auto&) { names.emplace_back(name); });
   return names;
+}
+
+namespace {
+
+std::string number_text(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+template <typename T>
+std::string range_text(const FieldRange& r) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return "true or false";
+  } else if constexpr (std::is_integral_v<T>) {
+    return "integer " + number_text(r.lo) + ".." + number_text(r.hi);
+  } else if constexpr (std::is_same_v<T, Vec3>) {
+    return "each in [" + number_text(r.lo) + ", " + number_text(r.hi) + "]";
+  } else {
+    return "[" + number_text(r.lo) + ", " + number_text(r.hi) + "]";
+  }
+}
+
+template <typename T>
+std::string value_text(const T& v) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return v ? "true" : "false";
+  } else if constexpr (std::is_same_v<T, Vec3>) {
+    return "[" + number_text(v.x) + ", " + number_text(v.y) + ", " + number_text(v.z) + "]";
+  } else {
+    return number_text(double(v));
+  }
+}
+
+// Whether a value lies in its range (every component; integers are whole by type).
+template <typename T>
+bool in_range(const T& v, const FieldRange& r) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return true;
+  } else if constexpr (std::is_same_v<T, Vec3>) {
+    return r.contains(v.x) && r.contains(v.y) && r.contains(v.z);
+  } else {
+    return r.contains(double(v));
+  }
+}
+
+}  // namespace
+
+std::string cross_field_error(const AnyParams& params) {
+  return std::visit(
+      [](const auto& p) -> std::string {
+        if constexpr (requires { p.cross_field_error(); }) {
+          return p.cross_field_error();
+        } else {
+          return "";
+        }
+      },
+      params);
+}
+
+std::string parameter_error(const AnyParams& params) {
+  std::string error;
+  AnyParams copy = params;
+  visit_fields(copy, [&](const char* name, const auto& value, const FieldRange& range) {
+    using T = std::decay_t<decltype(value)>;
+    if (error.empty() && !in_range(value, range)) {
+      error = std::string(name) + ": " + value_text(value) + " is outside " + range_text<T>(range);
+    }
+  });
+  return error.empty() ? cross_field_error(params) : error;
+}
+
+std::string parameter_table_markdown() {
+  std::string table = "| model | field | default | range |\n|---|---|---|---|\n";
+  std::string rules;
+  for (const ModelInfo& m : kModels) {
+    AnyParams p = default_params(m.name);
+    bool first = true;
+    visit_fields(p, [&](const char* name, const auto& value, const FieldRange& range) {
+      using T = std::decay_t<decltype(value)>;
+      table += "| " + (first ? "`" + std::string(m.name) + "`" : std::string()) + " | `" + name + "` | " +
+               value_text(value) + " | " + range_text<T>(range) + " |\n";
+      first = false;
+    });
+    std::visit(
+        [&](const auto& params) {
+          if constexpr (requires { params.cross_field_rule; }) {
+            rules += "- `" + std::string(m.name) + "`: " + params.cross_field_rule + "\n";
+          }
+        },
+        p);
+  }
+  return table + "\nRules across fields:\n\n" + rules;
 }
 
 }  // namespace gooch::lighting

@@ -67,4 +67,17 @@ void visit_fields(AnyParams& params, F&& f) {
 
 std::vector<std::string> field_names(const AnyParams& params);
 
+// The first parameter of the held model outside its declared range
+// (lighting/field_range.h), else the first broken cross-field rule, as
+// "<field>: <why>"; empty when every parameter holds. The suite reader checks
+// the same per key, with the key's position in the file.
+std::string parameter_error(const AnyParams& params);
+// Only the cross-field rule of the held model (empty when it has none or holds).
+std::string cross_field_error(const AnyParams& params);
+
+// Every model's fields with their defaults and ranges, and the cross-field
+// rules, as the Markdown table docs/suite-format.md holds (a test compares
+// the two, so the documentation cannot drift from the declarations).
+std::string parameter_table_markdown();
+
 }  // namespace gooch::lighting

@@ -5,6 +5,7 @@
 // saturated lit side, which is what the NPR models improve on.
 // GLSL twin: lighting/phong.glsl.
 
+#include "lighting/field_range.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
@@ -12,7 +13,7 @@ namespace gooch::lighting {
 struct PhongParams {
   // Defaults: kd = 1, ka = 0 as in SIG98 Fig. 3; ks = 1 (a white
   // highlight) and exponent 30 are our choice, SIG98 gives none.
-  // Ranges: kd in [0,1]^3, ka, ks in [0,1], exponent in [0, 1e4].
+  // Ranges: in visit().
   Color kd{1.0, 1.0, 1.0};
   double ka = 0.0;
   double ks = 1.0;
@@ -20,10 +21,10 @@ struct PhongParams {
 
   template <typename F>
   void visit(F&& f) {
-    f("kd", kd);
-    f("ka", ka);
-    f("ks", ks);
-    f("exponent", exponent);
+    field(f, "kd", kd, kUnitRange);
+    field(f, "ka", ka, kUnitRange);
+    field(f, "ks", ks, kUnitRange);
+    field(f, "exponent", exponent, kExponentRange);
   }
 };
 

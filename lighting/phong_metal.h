@@ -4,6 +4,7 @@
 // lighting/phong.h with metal-like parameters (dim diffuse, strong broad
 // specular). GLSL twin: lighting/phong_metal.glsl.
 
+#include "lighting/field_range.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
@@ -12,7 +13,7 @@ struct PhongMetalParams {
   // Defaults (our choice; SIG98 gives no values): a dark grey diffuse
   // kd = 0.35 with ambient 0.2, specular 0.8 with a broad exponent 12, so
   // the highlight spreads like the sheen of brushed metal.
-  // Ranges: kd in [0,1]^3, ka, ks in [0,1], exponent in [0, 1e4].
+  // Ranges: in visit().
   Color kd{0.35, 0.35, 0.35};
   double ka = 0.2;
   double ks = 0.8;
@@ -20,10 +21,10 @@ struct PhongMetalParams {
 
   template <typename F>
   void visit(F&& f) {
-    f("kd", kd);
-    f("ka", ka);
-    f("ks", ks);
-    f("exponent", exponent);
+    field(f, "kd", kd, kUnitRange);
+    field(f, "ka", ka, kUnitRange);
+    field(f, "ks", ks, kUnitRange);
+    field(f, "exponent", exponent, kExponentRange);
   }
 };
 

@@ -1,6 +1,7 @@
 #include "lighting/restricted_phong.h"
 
 #include <algorithm>
+#include <sstream>
 
 #include "lighting/highlight.h"
 
@@ -10,6 +11,19 @@ Color restricted_phong(const RestrictedPhongParams& p, const Vec3& n, const Vec3
   const double x = glm::dot(n, l);
   const Color base = clamp_display(p.kd * p.ka + p.kd * std::max(0.0, x));
   return clamp_display(add_white_highlight(base, p.ks * phong_highlight(n, l, v, p.exponent)));
+}
+
+std::string RestrictedPhongParams::cross_field_error() const {
+  for (int c = 0; c < 3; ++c) {
+    const double top = kd[c] * (1.0 + ka);
+    if (top > 1.0 + 1e-12) {
+      std::ostringstream s;
+      s << "kd*(1+ka) = " << top << " in channel " << "rgb"[c] << " exceeds 1: the lit side would saturate to white "
+        << "and hide the highlights the restriction keeps readable (lower kd or ka)";
+      return s.str();
+    }
+  }
+  return "";
 }
 
 }  // namespace gooch::lighting

@@ -5,6 +5,9 @@
 // white highlights; the shading range is kd*ka .. kd*(1 + ka). White Phong
 // highlights on top. GLSL twin: lighting/restricted_phong.glsl.
 
+#include <string>
+
+#include "lighting/field_range.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
@@ -13,8 +16,9 @@ struct RestrictedPhongParams {
   // Defaults: SIG98 says only "hand-tuned ka and kd" (the caption values are
   // not confirmed), so we choose kd = 0.6, ka = 0.4: range 0.24 .. 0.84,
   // 0.24 above black and 0.16 below white. ks = 1, exponent 30 our choice.
-  // Ranges: kd in [0,1]^3, ka in [0,1] with kd*(1+ka) <= 1, ks in [0,1],
-  // exponent in [0, 1e4].
+  // Ranges: in visit(), and kd*(1+ka) <= 1 in every channel
+  // (cross_field_error): above, the lit side saturates to white, which the
+  // restriction exists to avoid.
   Color kd{0.6, 0.6, 0.6};
   double ka = 0.4;
   double ks = 1.0;
@@ -22,11 +26,16 @@ struct RestrictedPhongParams {
 
   template <typename F>
   void visit(F&& f) {
-    f("kd", kd);
-    f("ka", ka);
-    f("ks", ks);
-    f("exponent", exponent);
+    field(f, "kd", kd, kUnitRange);
+    field(f, "ka", ka, kUnitRange);
+    field(f, "ks", ks, kUnitRange);
+    field(f, "exponent", exponent, kExponentRange);
   }
+
+  // What the per-field ranges cannot say: the rule, and the first way the
+  // fields break it (empty when they agree).
+  static constexpr const char* cross_field_rule = "kd*(1+ka) <= 1 in every channel";
+  std::string cross_field_error() const;
 };
 
 Color restricted_phong(const RestrictedPhongParams& p, const Vec3& n, const Vec3& l, const Vec3& v);

@@ -3,17 +3,18 @@
 // k_warm = kd, I = t*kd with t = (1 + l.n)/2, so the whole range of normals
 // is used (black only at l.n = -1). GLSL twin: lighting/scaled_color.glsl.
 
+#include "lighting/field_range.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
 
 struct ScaledColorParams {
-  // Default (our choice): the same mid grey as lambert. Range: kd in [0,1]^3.
+  // Default (our choice): the same mid grey as lambert. Range: in visit().
   Color kd{0.75, 0.75, 0.75};
 
   template <typename F>
   void visit(F&& f) {
-    f("kd", kd);
+    field(f, "kd", kd, kUnitRange);
   }
 };
 

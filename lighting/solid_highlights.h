@@ -4,22 +4,23 @@
 // lines on it) plus the white Phong highlight of lighting/highlight.h.
 // GLSL twin: lighting/solid_highlights.glsl.
 
+#include "lighting/field_range.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
 
 struct SolidHighlightsParams {
   // Defaults (our choice): mid grey, full-strength highlight, exponent 30.
-  // Ranges: kd in [0,1]^3, ks in [0,1], exponent in [0, 1e4].
+  // Ranges: in visit().
   Color kd{0.5, 0.5, 0.5};
   double ks = 1.0;
   double exponent = 30.0;
 
   template <typename F>
   void visit(F&& f) {
-    f("kd", kd);
-    f("ks", ks);
-    f("exponent", exponent);
+    field(f, "kd", kd, kUnitRange);
+    field(f, "ks", ks, kUnitRange);
+    field(f, "exponent", exponent, kExponentRange);
   }
 };
 

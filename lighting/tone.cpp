@@ -1,8 +1,21 @@
 #include "lighting/tone.h"
 
+#include <sstream>
+
 #include "lighting/highlight.h"
 
 namespace gooch::lighting {
+
+std::string ToneParams::cross_field_error() const {
+  const double max_y = kRec709BlueLuminance / kRec709YellowLuminance;
+  if (constant_luminance == tone_b_from_y && y > max_y) {
+    std::ostringstream s;
+    s << "y = " << y << " with constant_luminance = 2 (b from y) gives b = " << y / max_y
+      << " > 1: y must be at most 0.0722/0.9278 = " << max_y;
+    return s.str();
+  }
+  return "";
+}
 
 ToneEnds tone_ends(const ToneParams& p) {
   switch (p.constant_luminance) {

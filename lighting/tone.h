@@ -6,7 +6,10 @@
 // the paper's own OpenGL approximation gives k_warm at l.n = 1.
 // GLSL twin: lighting/tone.glsl.
 
+#include <string>
+
 #include "lighting/colour.h"
+#include "lighting/field_range.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
@@ -36,18 +39,23 @@ enum ToneLuminance : int {
 struct ToneParams {
   // Defaults: b = y = 0.4, the values most often quoted for SIG98
   // (unconfirmed, see docs); the paper gives none. constant_luminance is a
-  // ToneLuminance value. Ranges: b, y in [0,1]; with tone_b_from_y,
-  // y in [0, 0.0722/0.9278].
+  // ToneLuminance value. Ranges: in visit(), and with tone_b_from_y
+  // y <= 0.0722/0.9278 (cross_field_error), so that b stays <= 1.
   double b = 0.4;
   double y = 0.4;
   int constant_luminance = tone_as_given;
 
   template <typename F>
   void visit(F&& f) {
-    f("b", b);
-    f("y", y);
-    f("constant_luminance", constant_luminance);
+    field(f, "b", b, kUnitRange);
+    field(f, "y", y, kUnitRange);
+    field(f, "constant_luminance", constant_luminance, {0, 2});
   }
+
+  // What the per-field ranges cannot say: the rule, and the first way the
+  // fields break it (empty when they agree).
+  static constexpr const char* cross_field_rule = "with constant_luminance = 2, y <= 0.0722/0.9278 (so that b <= 1)";
+  std::string cross_field_error() const;
 };
 
 // The (b, y) pair the shading uses, after the constant-luminance option.

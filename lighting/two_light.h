@@ -12,6 +12,7 @@
 // GLSL twin: lighting/two_light.glsl.
 
 #include "lighting/gooch.h"
+#include "lighting/field_range.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
@@ -31,14 +32,14 @@ struct TwoLightParams {
 
   template <typename F>
   void visit(F&& f) {
-    f("kd", kd);
-    f("b", b);
-    f("y", y);
-    f("alpha", alpha);
-    f("beta", beta);
-    f("ks", ks);
-    f("exponent", exponent);
-    f("per_vertex", per_vertex);
+    field(f, "kd", kd, kUnitRange);
+    field(f, "b", b, kUnitRange);
+    field(f, "y", y, kUnitRange);
+    field(f, "alpha", alpha, kUnitRange);
+    field(f, "beta", beta, kUnitRange);
+    field(f, "ks", ks, kUnitRange);
+    field(f, "exponent", exponent, kExponentRange);
+    field(f, "per_vertex", per_vertex);
   }
 };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include "harness/core/error.h"
@@ -348,28 +349,130 @@ Mesh teapot(int grid) {
   return b.mesh;
 }
 
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string torus_rule(const ProceduralParams& p) {
+  if (p.torus_minor_radius < p.torus_major_radius) return "";
+  return "minor_radius " + number_text(p.torus_minor_radius) + " must be below major_radius " +
+         number_text(p.torus_major_radius) + " (the tube would cross the axis)";
+}
+
+}  // namespace
+
+const std::vector<ProceduralShape>& procedural_shapes() {
+  using P = ProceduralParams;
+  static const std::vector<ProceduralShape> shapes{
+      {"sphere", {"uv_sphere"}, 64, {}, "unit UV sphere, 16L segments x 8L rings", nullptr, "",
+       [](const P& p) { return uv_sphere(16 * p.level, 8 * p.level); }},
+      // icosphere(): 20 * 4^L triangles; the generator refuses more than 8.
+      {"icosphere", {}, 8, {}, "unit sphere from an icosahedron, L subdivisions (20 * 4^L triangles)", nullptr, "",
+       [](const P& p) { return icosphere(p.level); }},
+      {"torus",
+       {},
+       64,
+       {{"major_radius", &P::torus_major_radius, 1e-3, 1e3, "tube centre radius (default 1)"},
+        {"minor_radius", &P::torus_minor_radius, 1e-3, 1e3, "tube radius (default 0.35)"}},
+       "torus around z, 16L x 8L",
+       &torus_rule,
+       "minor_radius < major_radius",
+       [](const P& p) { return torus(16 * p.level, 8 * p.level, p.torus_major_radius, p.torus_minor_radius); }},
+      {"cube", {}, 64, {}, "cube [-1, 1]^3, L x L quads a face", nullptr, "", [](const P& p) { return cube(p.level); }},
+      {"cylinder",
+       {},
+       64,
+       {{"radius", &P::cylinder_radius, 1e-3, 1e3, "default 1"}, {"height", &P::cylinder_height, 1e-3, 1e3, "default 2"}},
+       "open cylinder around z, 16L around, L bands",
+       nullptr,
+       "",
+       [](const P& p) { return open_cylinder(16 * p.level, p.level, p.cylinder_radius, p.cylinder_height); }},
+      {"part", {"flanged_shaft"}, 64, {}, "flanged, stepped shaft, 16L samples a circle", nullptr, "",
+       [](const P& p) { return flanged_shaft(16 * p.level); }},
+      // teapot() takes grids up to 256 (level 64), but level 64 is 4.2M
+      // triangles: 12 s to build (welding dominates) and 1.5 GB with lines,
+      // measured; level 32 is 1M, like the sphere's 64.
+      {"teapot", {}, 32, {}, "Utah teapot, Newell's 32 patches, 4L x 4L quads a patch", nullptr, "",
+       [](const P& p) { return teapot(4 * p.level); }},
+  };
+  return shapes;
+}
+
+const ProceduralShape* find_procedural(std::string_view name) {
+  for (const ProceduralShape& s : procedural_shapes()) {
+    if (s.name == name) return &s;
+    for (std::string_view alias : s.aliases) {
+      if (alias == name) return &s;
+    }
+  }
+  return nullptr;
+}
+
+const ProceduralOption* find_option(const ProceduralShape& shape, std::string_view option) {
+  for (const ProceduralOption& o : shape.options) {
+    if (o.name == option) return &o;
+  }
+  return nullptr;
+}
+
 const std::vector<std::string_view>& procedural_names() {
-  static const std::vector<std::string_view> names{"sphere", "uv_sphere", "icosphere", "torus",  "cube",
-                                                   "cylinder", "part",   "flanged_shaft", "teapot"};
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> n;
+    for (const ProceduralShape& s : procedural_shapes()) {
+      n.push_back(s.name);
+      n.insert(n.end(), s.aliases.begin(), s.aliases.end());
+    }
+    return n;
+  }();
   return names;
 }
 
-Mesh make_procedural(std::string_view name, const ProceduralParams& params) {
-  const int l = params.level;
-  if (l < 1 || l > 64) {
-    throw Error(ExitCode::input, "procedural model '" + std::string(name) + "': level must be in 1..64 (got " +
-                                     std::to_string(l) + ")");
+std::string procedural_params_error(const ProceduralShape& shape, const ProceduralParams& params) {
+  if (params.level < 1 || params.level > shape.max_level) {
+    return "tessellation " + std::to_string(params.level) + " is outside 1.." + std::to_string(shape.max_level) +
+           " for '" + std::string(shape.name) + "'";
   }
-  if (name == "sphere" || name == "uv_sphere") return uv_sphere(16 * l, 8 * l);
-  if (name == "icosphere") return icosphere(std::min(l, 8));
-  if (name == "torus") return torus(16 * l, 8 * l, params.torus_major_radius, params.torus_minor_radius);
-  if (name == "cube") return cube(l);
-  if (name == "cylinder") return open_cylinder(16 * l, l, params.cylinder_radius, params.cylinder_height);
-  if (name == "part" || name == "flanged_shaft") return flanged_shaft(16 * l);
-  if (name == "teapot") return teapot(4 * l);
-  std::string valid;
-  for (std::string_view n : procedural_names()) valid += (valid.empty() ? "" : ", ") + std::string(n);
-  throw Error(ExitCode::input, "unknown procedural model '" + std::string(name) + "'; valid names: " + valid);
+  for (const ProceduralOption& o : shape.options) {
+    const double v = params.*o.field;
+    if (!(v >= o.lo && v <= o.hi)) {
+      return std::string(o.name) + " " + number_text(v) + " is outside [" + number_text(o.lo) + ", " +
+             number_text(o.hi) + "]";
+    }
+  }
+  return shape.check ? shape.check(params) : "";
+}
+
+Mesh make_procedural(std::string_view name, const ProceduralParams& params) {
+  const ProceduralShape* shape = find_procedural(name);
+  if (!shape) {
+    std::string valid;
+    for (std::string_view n : procedural_names()) valid += (valid.empty() ? "" : ", ") + std::string(n);
+    throw Error(ExitCode::input, "unknown procedural model '" + std::string(name) + "'; valid names: " + valid);
+  }
+  if (const std::string why = procedural_params_error(*shape, params); !why.empty()) {
+    throw Error(ExitCode::input, "procedural model '" + std::string(name) + "': " + why);
+  }
+  return shape->make(params);
+}
+
+std::string procedural_table_markdown() {
+  std::string t = "| name | also | levels | options | what |\n|---|---|---|---|---|\n";
+  for (const ProceduralShape& s : procedural_shapes()) {
+    std::string aliases, options;
+    for (std::string_view a : s.aliases) aliases += (aliases.empty() ? "`" : ", `") + std::string(a) + "`";
+    for (const ProceduralOption& o : s.options) {
+      options += (options.empty() ? "`" : "; `") + std::string(o.name) + "` in [" + number_text(o.lo) + ", " +
+                 number_text(o.hi) + "], " + std::string(o.meaning);
+    }
+    if (!s.rule.empty()) options += "; " + std::string(s.rule);
+    t += "| `" + std::string(s.name) + "` | " + aliases + " | 1.." + std::to_string(s.max_level) + " | " + options +
+         " | " + std::string(s.description) + " |\n";
+  }
+  return t;
 }
 
 }  // namespace gooch::models

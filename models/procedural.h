@@ -8,6 +8,7 @@
 // Every generator gives analytic normals, split at creases, and orients each
 // triangle counter-clockwise seen from the side its normals point to.
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -58,12 +59,57 @@ struct ProceduralParams {
   double cylinder_height = 2.0;
 };
 
-// The names make_procedural accepts, for messages and listings.
+// A numeric option of a procedural shape, as a suite names it
+// (`model = { procedural = "torus", minor_radius = 0.2 }`).
+struct ProceduralOption {
+  std::string_view name;
+  double ProceduralParams::*field;
+  double lo, hi;  // the accepted range, closed
+  std::string_view meaning;
+};
+
+// One shape: the table that the generators, the suite reader (at parse time)
+// and docs/suite-format.md (through a test) share. Levels run 1..max_level:
+// max_level is what the generator itself accepts, lowered where a higher
+// level would pass about a million triangles (the icosphere's 8 subdivisions
+// give 1.3M): the largest level of every shape renders (tested), all seven in
+// 7.5 s and 0.55 GB at most (measured, `gooch render` at 16x16), far inside
+// the mesh cap.
+struct ProceduralShape {
+  std::string_view name;
+  std::vector<std::string_view> aliases;
+  int max_level;
+  std::vector<ProceduralOption> options;
+  std::string_view description;
+  // A rule across options (e.g. the torus's minor radius below its major
+  // one): the first way params break it, or "" (null: no rule).
+  std::string (*check)(const ProceduralParams& params);
+  std::string_view rule;  // the rule in words, for the documentation
+  Mesh (*make)(const ProceduralParams& params);
+};
+
+const std::vector<ProceduralShape>& procedural_shapes();
+// The shape of a name or alias; null for an unknown one.
+const ProceduralShape* find_procedural(std::string_view name);
+// The option of a shape by name; null when the shape does not take it.
+const ProceduralOption* find_option(const ProceduralShape& shape, std::string_view option);
+
+// The names make_procedural accepts (every shape and alias), for messages.
 const std::vector<std::string_view>& procedural_names();
+
+// Why `params` do not suit the named shape (level outside 1..max_level, an
+// option outside its range, a broken rule), or "" when they do. The option
+// fields a shape does not take are not looked at.
+std::string procedural_params_error(const ProceduralShape& shape, const ProceduralParams& params);
 
 // "sphere" (= "uv_sphere"), "icosphere", "torus", "cube", "cylinder", "part"
 // (= "flanged_shaft"), "teapot". Throws gooch::Error(ExitCode::input) for an
-// unknown name (listing the valid ones) or a level < 1.
+// unknown name (listing the valid ones) or parameters the shape's table
+// refuses (procedural_params_error).
 Mesh make_procedural(std::string_view name, const ProceduralParams& params = {});
+
+// The shapes, their levels and options as the Markdown docs/suite-format.md
+// holds (a test compares the two).
+std::string procedural_table_markdown();
 
 }  // namespace gooch::models

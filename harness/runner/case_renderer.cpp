@@ -59,23 +59,7 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
 
 models::Mesh load_case_mesh(const suite::ModelSpec& model) {
   if (!model.file.empty()) return models::import_mesh(model.file);
-  models::ProceduralParams params;
-  if (model.tessellation > 0) params.level = model.tessellation;
-  for (const auto& [key, value] : model.options) {
-    if (key == "major_radius") {
-      params.torus_major_radius = value;
-    } else if (key == "minor_radius") {
-      params.torus_minor_radius = value;
-    } else if (key == "radius") {
-      params.cylinder_radius = value;
-    } else if (key == "height") {
-      params.cylinder_height = value;
-    } else {
-      throw Error(ExitCode::input, "model " + model.describe() + ": unknown option '" + key +
-                                       "' (expected tessellation, major_radius, minor_radius, radius, height)");
-    }
-  }
-  return models::make_procedural(model.procedural, params);
+  return models::make_procedural(model.procedural, suite::procedural_params(model));
 }
 
 CaseView case_view(const suite::CaseSpec& spec, const models::Mesh& mesh) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <type_traits>
 
 namespace gooch::stress {
@@ -87,56 +88,41 @@ Color guarded_shade(const AnyParams& params, const glm::dvec3& n, const glm::dve
 
 namespace {
 
-// Documented ranges, restated from the lighting headers' "Ranges:" comments;
-// iti_bias and iti_scale have none there (ITI gives only b = -0.1, a = 1.4),
-// so the stress range is ours.
-struct Range {
-  const char* field;
-  double lo, hi, below, above;
-};
-constexpr Range kRanges[] = {
-    {"kd", 0.0, 1.0, -0.5, 1.5},       {"ka", 0.0, 1.0, -0.5, 1.5},         {"ks", 0.0, 1.0, -0.5, 1.5},
-    {"exponent", 0.0, 1e4, -1.0, 1e6}, {"b", 0.0, 1.0, -0.5, 1.5},          {"y", 0.0, 1.0, -0.5, 1.5},
-    {"alpha", 0.0, 1.0, -0.5, 1.5},    {"beta", 0.0, 1.0, -0.5, 1.5},       {"stripe_min", 0.0, 1.0, -0.5, 1.5},
-    {"stripe_max", 0.0, 1.0, -0.5, 1.5}, {"cool_warm_shift", 0.0, 1.0, -0.5, 1.5},
-    {"iti_bias", -1.0, 1.0, -3.0, 3.0}, {"iti_scale", 0.0, 2.0, -1.0, 5.0},
-    {"constant_luminance", 0, 2, -1, 3}, {"variant", 0, 1, -1, 2},         {"stripe_count", 1, 64, 0, 65},
-    {"seed", 0, 2147483647, -1, -2147483647},
-};
-
-const Range* range_of(const char* field) {
-  for (const Range& r : kRanges) {
-    if (std::strcmp(r.field, field) == 0) return &r;
-  }
-  return nullptr;
-}
-
 enum class End { lo, hi, below, above };
 
-double end_value(const Range& r, End e) {
+// The ends of a field's declared range (lighting/field_range.h) and values
+// beyond them: half the range's width past each end, one past it for
+// integers; nullopt where that is not representable (an int at INT_MAX).
+std::optional<double> end_value(const lighting::FieldRange& r, End e, bool integral) {
+  const double beyond = integral ? 1.0 : 0.5 * (r.hi - r.lo);
   switch (e) {
     case End::lo: return r.lo;
     case End::hi: return r.hi;
-    case End::below: return r.below;
-    case End::above: return r.above;
+    case End::below:
+      if (integral && r.lo - beyond < double(std::numeric_limits<int>::min())) return std::nullopt;
+      return r.lo - beyond;
+    case End::above:
+      if (integral && r.hi + beyond > double(std::numeric_limits<int>::max())) return std::nullopt;
+      return r.hi + beyond;
   }
-  return r.lo;
+  return std::nullopt;
 }
 
 // Sets `field` (or every ranged field when field is null) to an end.
-// Returns false if nothing was set.
+// Returns false if nothing was set. The milling axis is varied on its own
+// (param_variants), not here.
 bool set_end(AnyParams& params, const char* field, End e) {
   bool set = false;
-  lighting::visit_fields(params, [&](const char* name, auto& value) {
+  lighting::visit_fields(params, [&](const char* name, auto& value, const lighting::FieldRange& range) {
     if (field && std::strcmp(name, field) != 0) return;
     using T = std::decay_t<decltype(value)>;
-    const Range* r = range_of(name);
     if constexpr (std::is_same_v<T, double>) {
-      if (r) value = end_value(*r, e), set = true;
+      if (const auto v = end_value(range, e, false)) value = *v, set = true;
     } else if constexpr (std::is_same_v<T, glm::dvec3>) {
-      if (r) value = glm::dvec3(end_value(*r, e)), set = true;
+      if (std::strcmp(name, "axis") == 0) return;
+      if (const auto v = end_value(range, e, false)) value = glm::dvec3(*v), set = true;
     } else if constexpr (std::is_same_v<T, int>) {
-      if (r) value = int(end_value(*r, e)), set = true;
+      if (const auto v = end_value(range, e, true)) value = int(*v), set = true;
     } else if constexpr (std::is_same_v<T, bool>) {
       if (e == End::lo || e == End::hi) value = e == End::hi, set = true;
     }

@@ -60,8 +60,8 @@ struct ParamVariant {
 };
 
 // The defaults, every field at each end of its documented range, all at
-// once at each end, and each field beyond each end (see the source for the
-// ranges; they restate the lighting headers).
+// once at each end, and each field beyond each end: the ranges each
+// parameter struct declares in its visit() list (lighting/field_range.h).
 std::vector<ParamVariant> param_variants(const lighting::AnyParams& defaults);
 
 }  // namespace gooch::stress

@@ -2,4 +2,4 @@
 # GL-free: a case is described with the scene layer's camera and target specs.
 add_library(gooch_suite STATIC suite_file.cpp)
 gooch_target_defaults(gooch_suite)
-target_link_libraries(gooch_suite PUBLIC gooch_scene gooch_compare gooch_lighting gooch_core PRIVATE PkgConfig::tomlplusplus)
+target_link_libraries(gooch_suite PUBLIC gooch_scene gooch_compare gooch_lighting gooch_models gooch_core PRIVATE PkgConfig::tomlplusplus)

@@ -13,6 +13,7 @@
 #include "harness/scene/camera.h"
 #include "harness/scene/target_spec.h"
 #include "lighting/models.h"
+#include "models/procedural.h"
 
 namespace gooch::suite {
 
@@ -23,6 +24,12 @@ struct ModelSpec {
   std::map<std::string, double> options;  // further numeric options of the procedural model
   std::string describe() const;           // "procedural:teapot(tess=8)" or the file path
 };
+
+// The generator's parameters of a procedural model: its level and its options
+// through the shape's table (models/procedural.h). Throws
+// gooch::Error(ExitCode::input) for an option the shape does not take (the
+// suite reader refuses those first, with their position).
+models::ProceduralParams procedural_params(const ModelSpec& model);
 
 struct TransformSpec {
   glm::dvec3 rotate_degrees{0.0};  // applied x, then y, then z

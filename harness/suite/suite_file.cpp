@@ -177,15 +177,39 @@ class Reader {
 
 glm::dvec3 vec3_of(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
+// transform ranges. Measured on a unit sphere at 64x64 against an
+// untransformed render, GL and the ground truth: scales 1e-8..1e12 render
+// alike, 1e-10 does not (two decades kept on each side). The ground truth
+// traces in single-precision world coordinates, so an offset t rounds points
+// by about 6e-8 t: at 1e6 times the scale it lost the silhouette (GL held to
+// 1e9), and 1e4 keeps that under a pixel up to about 3000 pixels across.
+constexpr double kMinScale = 1e-6, kMaxScale = 1e10;
+constexpr double kMaxTranslateOverScale = 1e4;
+constexpr double kMaxTranslate = kMaxTranslateOverScale * kMaxScale;
+
 // Each read_* applies the keys present in one table to the case; the suite's
 // [defaults] are applied first and the case's own table second, so a case
 // overrides defaults key by key and every message points at the line that
 // set the value.
+// The shape a procedural name means, from the table the generators share
+// (models/procedural.h); an unknown name fails at `node`, listing the names.
+const models::ProceduralShape& procedural_shape(const Reader& r, const toml::node* node, const std::string& key,
+                                                const std::string& name) {
+  const models::ProceduralShape* shape = models::find_procedural(name);
+  if (!shape) {
+    std::vector<std::string> names;
+    for (std::string_view n : models::procedural_names()) names.emplace_back(n);
+    r.fail(node, key, "unknown procedural model '" + name + "' (expected one of " + Reader::join(names) + ")");
+  }
+  return *shape;
+}
+
 void read_model(Reader& r, CaseSpec& c, const fs::path& dir) {
   const toml::node* n = r.node("model");
   if (!n) return;
   c.model = ModelSpec{};
   if (auto s = n->value_exact<std::string>()) {
+    procedural_shape(r, n, "model", *s);
     c.model.procedural = *s;
     return;
   }
@@ -196,18 +220,41 @@ void read_model(Reader& r, CaseSpec& c, const fs::path& dir) {
   if (procedural.has_value() == file.has_value()) {
     m.fail(n, "model", "give exactly one of 'procedural' or 'file'");
   }
-  if (procedural) c.model.procedural = *procedural;
   if (file) {
     c.model.file = fs::absolute(dir / *file).lexically_normal();
     if (!fs::exists(c.model.file)) {
       m.fail(m.raw().get("file"), "file", "no such model file: " + c.model.file.string());
     }
+    m.finish();  // a mesh file takes no tessellation and no shape options
+    return;
   }
-  if (auto t = m.integer("tessellation", 1, 4096)) c.model.tessellation = *t;
+  // A procedural shape: its level and options as its table entry allows,
+  // checked here rather than when the mesh is built.
+  const models::ProceduralShape& shape = procedural_shape(m, m.raw().get("procedural"), "procedural", *procedural);
+  c.model.procedural = *procedural;
+  if (const toml::node* level = m.node("tessellation")) {
+    const auto l = level->value_exact<int64_t>();
+    if (!l || *l < 1 || *l > shape.max_level) {
+      m.fail(level, "tessellation",
+             "expected an integer in [1, " + std::to_string(shape.max_level) + "] for '" + std::string(shape.name) +
+                 "' (its table in models/procedural.h), got " +
+                 (l ? std::to_string(*l) : std::string(Reader::type_name(*level))));
+    }
+    c.model.tessellation = int(*l);
+  }
   for (const auto& [k, v] : *n->as_table()) {
     const std::string key(k.str());
-    if (key == "procedural" || key == "file" || key == "tessellation") continue;
-    if (auto x = m.number(key, -1e9, 1e9)) c.model.options[key] = *x;
+    if (key == "procedural" || key == "tessellation") continue;
+    const models::ProceduralOption* option = models::find_option(shape, key);
+    if (!option) {
+      std::vector<std::string> keys{"procedural", "tessellation"};
+      for (const models::ProceduralOption& o : shape.options) keys.emplace_back(o.name);
+      m.fail(&v, key, "not an option of '" + std::string(shape.name) + "' (it takes: " + Reader::join(keys) + ")");
+    }
+    if (auto x = m.number(key, option->lo, option->hi)) c.model.options[key] = *x;
+  }
+  if (const std::string why = models::procedural_params_error(shape, procedural_params(c.model)); !why.empty()) {
+    r.fail(n, "model", why);
   }
   m.finish();
 }
@@ -257,26 +304,21 @@ void read_lighting(Reader& r, CaseSpec& c) {
   if (auto b = l.boolean("per_vertex")) c.per_vertex = *b;
   if (auto b = l.boolean("srgb_output")) c.srgb_output = *b;
   read_cool_warm_preset(l, *t, c.lighting);
-  std::visit(
-      [&](auto& params) {
-        params.visit([&](const char* field, auto& value) {
-          using T = std::decay_t<decltype(value)>;
-          if constexpr (std::is_same_v<T, double>) {
-            if (auto v = l.number(field, -1e6, 1e6)) value = *v;
-          } else if constexpr (std::is_same_v<T, bool>) {
-            if (auto v = l.boolean(field)) value = *v;
-          } else if constexpr (std::is_integral_v<T>) {
-            if (auto v = l.integer(field, -1000000, 1000000)) value = T(*v);
-          } else if constexpr (std::is_same_v<T, glm::dvec3>) {
-            if (auto v = l.numbers(field, 3, -1e6, 1e6)) value = vec3_of(*v);
-          } else if constexpr (std::is_same_v<T, glm::dvec2>) {
-            if (auto v = l.numbers(field, 2, -1e6, 1e6)) value = glm::dvec2((*v)[0], (*v)[1]);
-          } else {
-            l.allow(field);  // table-valued fields (e.g. generated stripe tables) are not suite parameters
-          }
-        });
-      },
-      c.lighting);
+  // Each field in the range its struct declares beside it (lighting/field_range.h).
+  lighting::visit_fields(c.lighting, [&](const char* field, auto& value, const lighting::FieldRange& range) {
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_same_v<T, double>) {
+      if (auto v = l.number(field, range.lo, range.hi)) value = *v;
+    } else if constexpr (std::is_same_v<T, bool>) {
+      if (auto v = l.boolean(field)) value = *v;
+    } else if constexpr (std::is_integral_v<T>) {
+      if (auto v = l.integer(field, int(range.lo), int(range.hi))) value = T(*v);
+    } else if constexpr (std::is_same_v<T, glm::dvec3>) {
+      if (auto v = l.numbers(field, 3, range.lo, range.hi)) value = vec3_of(*v);
+    } else {
+      static_assert(sizeof(T) == 0, "read_lighting: add a case for this field type");
+    }
+  });
   l.finish();
 }
 
@@ -329,8 +371,8 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
   if (const toml::table* tr = r.table("transform")) {
     Reader x(*tr, file, r.where() + ": transform");
     if (auto v = x.numbers("rotate", 3, -3600.0, 3600.0)) c.transform.rotate_degrees = vec3_of(*v);
-    if (auto v = x.number("scale", 1e-12, 1e12)) c.transform.scale = *v;
-    if (auto v = x.numbers("translate", 3, -1e12, 1e12)) c.transform.translate = vec3_of(*v);
+    if (auto v = x.number("scale", kMinScale, kMaxScale)) c.transform.scale = *v;
+    if (auto v = x.numbers("translate", 3, -kMaxTranslate, kMaxTranslate)) c.transform.translate = vec3_of(*v);
     x.finish();
   }
   if (const toml::table* cam = r.table("camera")) {
@@ -339,7 +381,10 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
       c.camera.view_direction = vec3_of(*v);
       if (glm::length(c.camera.view_direction) < 1e-9) x.fail(cam->get("view_direction"), "view_direction", "must not be zero");
     }
-    if (auto v = x.numbers("up", 3, -1e6, 1e6)) c.camera.up = vec3_of(*v);
+    if (auto v = x.numbers("up", 3, -1e6, 1e6)) {
+      c.camera.up = vec3_of(*v);
+      if (glm::length(c.camera.up) < 1e-9) x.fail(cam->get("up"), "up", "must not be zero");
+    }
     if (auto s = x.string("projection", {"perspective", "orthographic"})) c.camera.orthographic = *s == "orthographic";
     if (auto v = x.number("fov", 1.0, 170.0)) c.camera.fov_y_degrees = *v;
     if (auto v = x.number("margin", 0.5, 100.0)) c.camera.margin = *v;
@@ -358,7 +403,10 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
   read_edges(r, c);
   if (const toml::node* n = r.node("resolution")) {
     if (auto i = n->value_exact<int64_t>()) {
-      if (*i < 1 || *i > scene::kMaxTargetSize) r.fail(n, "resolution", "expected 1..8192");
+      if (*i < 1 || *i > scene::kMaxTargetSize) {
+        r.fail(n, "resolution", "expected an integer in [1, " + std::to_string(scene::kMaxTargetSize) + "], got " +
+                                    std::to_string(*i));
+      }
       c.width = c.height = int(*i);
     } else {
       const auto v = r.numbers_of(n, "resolution", 2, 1.0, double(scene::kMaxTargetSize));
@@ -404,11 +452,44 @@ CaseSpec read_case(const toml::table* defaults, const toml::table& t, const fs::
     throw Error(ExitCode::input, position(file, t.source()) + ": case '" + c.name +
                                      "': lighting: missing (e.g. lighting = { model = \"gooch\" })");
   }
+  // The transform's offset relative to its scale (see kMaxTranslateOverScale).
+  const double offset = std::max({std::abs(c.transform.translate.x), std::abs(c.transform.translate.y),
+                                  std::abs(c.transform.translate.z)});
+  if (offset > kMaxTranslateOverScale * c.transform.scale) {
+    const toml::node* at = t.get("transform") ? t.get("transform") : defaults ? defaults->get("transform") : nullptr;
+    throw Error(ExitCode::input, position(file, at ? at->source() : t.source()) + ": case '" + c.name +
+                                     "': transform: translate " + Reader::fmt(offset) + " is more than " +
+                                     Reader::fmt(kMaxTranslateOverScale) + " times scale " +
+                                     Reader::fmt(c.transform.scale) +
+                                     ": the ground truth traces in single precision and would lose the model "
+                                     "(move the model less, or scale it up)");
+  }
+  // Rules across fields hold for the merged parameters: the defaults may set
+  // one field and the case another. The case's own table is named if it has one.
+  if (const std::string why = lighting::cross_field_error(c.lighting); !why.empty()) {
+    const toml::node* at = t.get("lighting") ? t.get("lighting") : defaults ? defaults->get("lighting") : nullptr;
+    throw Error(ExitCode::input, position(file, at ? at->source() : t.source()) + ": case '" + c.name +
+                                     "': lighting: " + why);
+  }
   if (c.reference.empty()) c.reference = fs::absolute(dir / (c.name + ".png")).lexically_normal();
   return c;
 }
 
 }  // namespace
+
+models::ProceduralParams procedural_params(const ModelSpec& model) {
+  models::ProceduralParams params;
+  if (model.tessellation > 0) params.level = model.tessellation;
+  const models::ProceduralShape* shape = models::find_procedural(model.procedural);
+  for (const auto& [key, value] : model.options) {
+    const models::ProceduralOption* option = shape ? models::find_option(*shape, key) : nullptr;
+    if (!option) {
+      throw Error(ExitCode::input, "model " + model.describe() + ": '" + key + "' is not an option of this shape");
+    }
+    params.*option->field = value;
+  }
+  return params;
+}
 
 std::string ModelSpec::describe() const {
   if (!file.empty()) return file.string();

@@ -76,6 +76,29 @@ TEST_F(GlCaseRendererTest, ObjectCountsFollowThePlan) {
   EXPECT_EQ(renderer.counts().programs_built, 2);
 }
 
+// The table's largest level of each procedural shape is not only accepted
+// when the suite is read but renders: a mesh of about a million triangles at
+// most, drawn, and visible against the background.
+TEST_F(GlCaseRendererTest, TheLargestLevelOfEveryShapeRenders) {
+  for (const models::ProceduralShape& shape : models::procedural_shapes()) {
+    SCOPED_TRACE(std::string(shape.name));
+    const std::string text = "[[case]]\nname = \"c\"\nmodel = { procedural = \"" + std::string(shape.name) +
+                             "\", tessellation = " + std::to_string(shape.max_level) +
+                             " }\nresolution = 16\nsamples = 1\nbackground = [1, 1, 1]\n"
+                             "lighting = { model = \"lambert\", kd = [0, 0, 0], ka = 0 }\n";
+    const suite::CaseSpec c = suite::parse_suite(text, "/tmp/levels/suite.toml").cases.at(0);
+    GlCaseRenderer renderer(*context);
+    const ImageF image = renderer.render(c);
+    EXPECT_LE(renderer.mesh(c.model).triangle_count(), 1400000u);
+    EXPECT_GT(renderer.mesh(c.model).triangle_count(), 10000u);
+    int drawn = 0;  // black model on white
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < image.width; ++x) drawn += image.at(x, y, 0) < 0.5f ? 1 : 0;
+    }
+    EXPECT_GT(drawn, 16) << "the model covers " << drawn << " of 256 pixels";
+  }
+}
+
 TEST_F(GlCaseRendererTest, SamplePositionsAreInsideThePixel) {
   GlCaseRenderer renderer(*context);
   for (int n : {1, 2, 4}) {

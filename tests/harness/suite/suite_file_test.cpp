@@ -1,11 +1,18 @@
 // Suite files: a full valid suite, and each kind of error with its message.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <glm/glm.hpp>
+#include <sstream>
 
 #include "harness/core/error.h"
 #include "harness/suite/suite_file.h"
+#include "lighting/models.h"
+#include "models/procedural.h"
 
 namespace gooch::suite {
 namespace {
@@ -241,6 +248,191 @@ TEST(SuiteFile, ThePaperSuiteParses) {
   const Suite s = load_suite(fs::path(GOOCH_SOURCE_DIR) / "references" / "paper");
   EXPECT_GE(s.cases.size(), 27u);  // the comparison set on three models
   EXPECT_FALSE(s.figures.empty());
+}
+
+std::string with_case(const std::string& model, const std::string& lighting, const std::string& extra = "") {
+  return "[[case]]\nname = \"c\"\nmodel = " + model + "\nlighting = " + lighting + "\n" + extra;
+}
+
+TEST(SuiteFile, ProceduralNamesLevelsAndOptionsAreCheckedWhenRead) {
+  const std::string lambert = "{ model = \"lambert\" }";
+  std::string e = error_of(with_case("\"dodecahedron\"", lambert));
+  EXPECT_NE(e.find("/tmp/x/suite.toml:3:9: case 'c': model: unknown procedural model 'dodecahedron'"),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("teapot"), std::string::npos) << e;
+  e = error_of(with_case("{ procedural = \"dodecahedron\" }", lambert));
+  EXPECT_NE(e.find(":3:24: case 'c': model: procedural: unknown procedural model"), std::string::npos) << e;
+  e = error_of(with_case("{ procedural = \"sphere\", radius = 2 }", lambert));
+  EXPECT_NE(e.find(":3:43: case 'c': model: radius: not an option of 'sphere'"), std::string::npos) << e;
+  e = error_of(with_case("{ procedural = \"cylinder\", minor_radius = 0.2 }", lambert));
+  EXPECT_NE(e.find("minor_radius: not an option of 'cylinder' (it takes: procedural, tessellation, radius, height)"),
+            std::string::npos) << e;
+  e = error_of(with_case("{ procedural = \"torus\", minor_radius = 0 }", lambert));
+  EXPECT_NE(e.find("model: minor_radius: expected a number in [0.001, 1000], got 0"), std::string::npos) << e;
+  e = error_of(with_case("{ procedural = \"torus\", major_radius = 0.5, minor_radius = 0.5 }", lambert));
+  EXPECT_NE(e.find(":3:9: case 'c': model: minor_radius 0.5 must be below major_radius 0.5"), std::string::npos) << e;
+  e = error_of(with_case("{ procedural = \"cube\", tessellation = 2.5 }", lambert));
+  EXPECT_NE(e.find("tessellation: expected an integer in [1, 64] for 'cube'"), std::string::npos) << e;
+  EXPECT_NE(e.find("got a float"), std::string::npos) << e;
+  // Every shape: its largest level is accepted, one more is not (the
+  // generators' own table, which make_procedural enforces too).
+  for (const models::ProceduralShape& shape : models::procedural_shapes()) {
+    SCOPED_TRACE(std::string(shape.name));
+    const std::string name(shape.name);
+    const auto model = [&](int level) {
+      return "{ procedural = \"" + name + "\", tessellation = " + std::to_string(level) + " }";
+    };
+    EXPECT_NO_THROW(parse_suite(with_case(model(shape.max_level), lambert), "/tmp/x/suite.toml"));
+    e = error_of(with_case(model(shape.max_level + 1), lambert));
+    EXPECT_NE(e.find(":3:"), std::string::npos) << e;
+    EXPECT_NE(e.find("tessellation: expected an integer in [1, " + std::to_string(shape.max_level) + "] for '" + name +
+                     "'"),
+              std::string::npos) << e;
+    EXPECT_NE(e.find("got " + std::to_string(shape.max_level + 1)), std::string::npos) << e;
+    models::ProceduralParams p;
+    p.level = shape.max_level + 1;
+    EXPECT_THROW(models::make_procedural(shape.name, p), Error);
+  }
+}
+
+TEST(SuiteFile, AMeshFileTakesNoTessellationOrShapeOptions) {
+  const fs::path dir = fs::temp_directory_path() / ("gooch-suite-file-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "m.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  try {
+    parse_suite(with_case("{ file = \"m.obj\", tessellation = 3 }", "{ model = \"lambert\" }"), dir / "suite.toml");
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::input);
+    EXPECT_NE(std::string(e.what()).find(":3:42: case 'c': model: unknown key 'tessellation'"), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+// Every field of every lighting model, from the ranges the structs declare:
+// just beyond either end is refused, naming the key, the range and the
+// value; the ends themselves pass the field's own check.
+TEST(SuiteFile, LightingRangesAreTheOnesTheStructsDeclare) {
+  int checked = 0;
+  for (const lighting::ModelInfo& m : lighting::model_list()) {
+    lighting::AnyParams p = lighting::default_params(m.name);
+    lighting::visit_fields(p, [&](const char* field, const auto& value, const lighting::FieldRange& range) {
+      using T = std::decay_t<decltype(value)>;
+      if constexpr (!std::is_same_v<T, bool>) {
+        constexpr bool integral = std::is_integral_v<T>;
+        const auto text = [](double v) {
+          std::ostringstream s;
+          s.precision(17);
+          s << v;
+          return s.str();
+        };
+        const auto setting = [&](double v) {
+          const std::string x = integral ? std::to_string(static_cast<long long>(v)) : text(v);
+          const std::string value_text = std::is_same_v<T, glm::dvec3> ? "[" + x + ", " + x + ", " + x + "]" : x;
+          return "{ model = \"" + std::string(m.name) + "\", " + field + " = " + value_text + " }";
+        };
+        const auto range_text = [&]() {
+          return integral ? "[" + std::to_string(static_cast<long long>(range.lo)) + ", " +
+                                std::to_string(static_cast<long long>(range.hi)) + "]"
+                          : "[" + text(range.lo) + ", " + text(range.hi) + "]";
+        };
+        const double step = integral ? 1.0 : 0.5;
+        for (const double bad : {range.lo - step, range.hi + step}) {
+          SCOPED_TRACE(std::string(m.name) + "." + field + " = " + text(bad));
+          const std::string e = error_of(with_case("\"sphere\"", setting(bad)));
+          EXPECT_NE(e.find("/tmp/x/suite.toml:4:"), std::string::npos) << e;
+          EXPECT_NE(e.find("case 'c': lighting: " + std::string(field) + ": "), std::string::npos) << e;
+          EXPECT_NE(e.find(range_text()), std::string::npos) << e;
+          ++checked;
+        }
+        for (const double end : {range.lo, range.hi}) {
+          SCOPED_TRACE(std::string(m.name) + "." + field + " = " + text(end));
+          const std::string e = error_of(with_case("\"sphere\"", setting(end)));
+          // Accepted, or refused by a rule across fields, never by the field's range.
+          EXPECT_EQ(e.find(std::string(field) + ": expected"), std::string::npos) << e;
+          EXPECT_EQ(e.find(std::string(field) + ": each element"), std::string::npos) << e;
+        }
+      }
+    });
+  }
+  EXPECT_GT(checked, 90);
+}
+
+TEST(SuiteFile, RulesAcrossLightingFieldsHoldAfterTheDefaultsMerge) {
+  std::string e = error_of("[defaults]\nlighting = { model = \"metal\", stripe_min = 0.6 }\n" +
+                           with_case("\"sphere\"", "{ stripe_max = 0.5 }"));
+  EXPECT_NE(e.find("/tmp/x/suite.toml:6:12: case 'c': lighting: stripe_min = 0.6 is above stripe_max = 0.5"),
+            std::string::npos) << e;
+  e = error_of(with_case("\"sphere\"", "{ model = \"restricted_phong\", kd = [1, 0.5, 0.5], ka = 0.4 }"));
+  EXPECT_NE(e.find("lighting: kd*(1+ka) = 1.4 in channel r exceeds 1"), std::string::npos) << e;
+  e = error_of(with_case("\"sphere\"", "{ model = \"tone\", y = 0.1, constant_luminance = 2 }"));
+  EXPECT_NE(e.find("lighting: y = 0.1 with constant_luminance = 2"), std::string::npos) << e;
+  e = error_of(with_case("\"sphere\"", "{ model = \"metal\", axis = [0.0001, 0, 0] }"));
+  EXPECT_NE(e.find("lighting: axis: length 0.0001 is below 0.001"), std::string::npos) << e;
+  EXPECT_NO_THROW(parse_suite(with_case("\"sphere\"", "{ model = \"metal\", axis = [0, 0, 0] }"), "/tmp/x/suite.toml"));
+}
+
+TEST(SuiteFile, TransformCameraAndResolutionRanges) {
+  const std::string lambert = "{ model = \"lambert\" }";
+  std::string e = error_of(with_case("\"sphere\"", lambert, "transform = { translate = [0, 2e4, 0] }\n"));
+  EXPECT_NE(e.find(":5:13: case 'c': transform: translate 20000 is more than 10000 times scale 1"), std::string::npos)
+      << e;
+  EXPECT_NO_THROW(parse_suite(with_case("\"sphere\"", lambert, "transform = { translate = [0, 2e4, 0], scale = 2 }\n"),
+                              "/tmp/x/suite.toml"));
+  e = error_of(with_case("\"sphere\"", lambert, "transform = { scale = 1e-7 }\n"));
+  EXPECT_NE(e.find("transform: scale: expected a number in [1e-06, 1e+10], got 1e-07"), std::string::npos) << e;
+  e = error_of(with_case("\"sphere\"", lambert, "camera = { up = [0, 0, 0] }\n"));
+  EXPECT_NE(e.find(":5:17: case 'c': camera: up: must not be zero"), std::string::npos) << e;
+  e = error_of(with_case("\"sphere\"", lambert, "resolution = 9000\n"));
+  EXPECT_NE(e.find(":5:14: case 'c': resolution: expected an integer in [1, 8192], got 9000"), std::string::npos)
+      << e;
+}
+
+// The tables of docs/suite-format.md between "<!-- generated: NAME -->" and
+// "<!-- end generated -->" are what the code declares: the lighting fields'
+// defaults and ranges beside their structs, the procedural shapes' table.
+// With GOOCH_UPDATE_DOCS=1 in the environment the test rewrites the blocks
+// in the source tree instead (then review the diff and commit it).
+struct GeneratedBlock {
+  std::size_t begin = std::string::npos, end = std::string::npos;  // of the text between the markers
+};
+
+GeneratedBlock find_block(const std::string& doc, const std::string& name) {
+  const std::string open = "<!-- generated: " + name + " -->\n", close = "<!-- end generated -->";
+  GeneratedBlock b;
+  const std::size_t a = doc.find(open);
+  if (a == std::string::npos) return b;
+  const std::size_t e = doc.find(close, a);
+  if (e == std::string::npos) return b;
+  b.begin = a + open.size();
+  b.end = e;
+  return b;
+}
+
+TEST(SuiteFormatDoc, RangeTablesAreTheDeclaredOnes) {
+  const fs::path path = fs::path(GOOCH_SOURCE_DIR) / "docs" / "suite-format.md";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string doc = text.str();
+  const std::pair<std::string, std::string> blocks[] = {
+      {"lighting::parameter_table_markdown", lighting::parameter_table_markdown()},
+      {"models::procedural_table_markdown", models::procedural_table_markdown()},
+  };
+  const char* update = std::getenv("GOOCH_UPDATE_DOCS");
+  for (const auto& [name, expected] : blocks) {
+    const GeneratedBlock b = find_block(doc, name);
+    ASSERT_NE(b.begin, std::string::npos) << "no closed block '" << name << "' in " << path;
+    if (update && std::string(update) == "1") {
+      doc.replace(b.begin, b.end - b.begin, expected);
+      continue;
+    }
+    EXPECT_EQ(doc.substr(b.begin, b.end - b.begin), expected)
+        << "docs/suite-format.md differs from the declarations; rerun with GOOCH_UPDATE_DOCS=1 to rewrite it";
+  }
+  if (update && std::string(update) == "1") std::ofstream(path) << doc;
 }
 
 }  // namespace

@@ -1,0 +1,77 @@
+// Values out of their documented ranges, end to end: every file of
+// corpus/suite_values/ is a suite that must be refused when it is read, with
+// the exit code and the message (file:line:column, key, range) its header
+// states, before anything renders or any output folder exists.
+//
+// A corpus file starts with comment lines:
+//   # expect-exit: 6
+//   # expect-message: name.toml:7:39: case 'c': lighting: kd: each element must be in [0, 1], got 1.5
+// (several expect-message lines may be given; each must appear in stderr).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "tests/support/run_gooch.h"
+
+namespace gooch {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Expectation {
+  int exit_code = -1;
+  std::vector<std::string> messages;
+};
+
+Expectation expectation_of(const fs::path& file) {
+  Expectation e;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line) && line.rfind("#", 0) == 0;) {
+    const auto value = [&](const std::string& key) -> std::string {
+      return line.rfind(key, 0) == 0 ? line.substr(key.size()) : std::string();
+    };
+    if (const std::string v = value("# expect-exit: "); !v.empty()) e.exit_code = std::stoi(v);
+    if (const std::string v = value("# expect-message: "); !v.empty()) e.messages.push_back(v);
+  }
+  return e;
+}
+
+std::vector<fs::path> corpus(const std::string& name) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(fs::path(GOOCH_SOURCE_DIR) / "tests" / "reliability" / "corpus" / name)) {
+    files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(HostileValues, EveryCorpusSuiteIsRefusedWhenReadWithItsPositionAndRange) {
+  const std::vector<fs::path> files = corpus("suite_values");
+  ASSERT_GE(files.size(), 10u);
+  const fs::path scratch = fs::temp_directory_path() / ("gooch-hostile-values-" + std::to_string(getpid()));
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const Expectation want = expectation_of(file);
+    ASSERT_NE(want.exit_code, -1) << "no '# expect-exit:' line";
+    ASSERT_FALSE(want.messages.empty()) << "no '# expect-message:' line";
+    for (const char* command : {"check", "render", "truth"}) {
+      const fs::path out = scratch / command;
+      const testing::CommandResult r = testing::run_gooch(std::string(command) + " '" + file.string() + "' --out '" +
+                                                 out.string() + "'");
+      EXPECT_EQ(r.code, want.exit_code) << command << ": " << r.err;
+      for (const std::string& m : want.messages) {
+        EXPECT_NE(r.err.find(m), std::string::npos) << command << " should say\n  " << m << "\nbut said\n  " << r.err;
+      }
+      // Refused before rendering: nothing was written, not even the folder.
+      EXPECT_FALSE(fs::exists(out)) << command << " created " << out;
+      EXPECT_EQ(r.out.find("PASS"), std::string::npos) << r.out;
+    }
+  }
+  fs::remove_all(scratch);
+}
+
+}  // namespace
+}  // namespace gooch
