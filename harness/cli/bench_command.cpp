@@ -24,12 +24,12 @@ Run add_bench_command(CLI::App& app) {
   app.add_option("suite", o->suite, "suite.toml, or the folder that holds it")->required();
   app.add_option("--case", o->bench.case_glob, "only cases whose names match these globs (comma-separated)");
   app.add_option("--repeat", o->bench.repeat, "timed runs a configuration, after one warm-up run")
-      ->check(CLI::Range(5, 100000))
+      ->check(whole_number(5, 100000))
       ->capture_default_str();
   app.add_option("--out", o->out, "folder for bench.csv, bench.json, bench.png and index.html (default out/bench/<suite>)");
   app.add_flag("--quick", o->bench.quick, "tiny resolutions and two values a knob (for tests)");
   app.add_option("--truth-spp", o->bench.truth_spp, "ground-truth samples a pixel (a square: 4, 9, 16, 36, ...)")
-      ->check(CLI::Range(1, 4096))
+      ->check(perfect_square())
       ->capture_default_str();
   return [o]() {
     const suite::Suite s = suite::load_suite(o->suite);

@@ -1,8 +1,93 @@
 #include "harness/cli/commands.h"
 
+#include <charconv>
+#include <limits>
+
 #include "harness/core/error.h"
 
 namespace gooch::cli {
+
+namespace {
+
+// Digits only (std::from_chars takes a leading '-' for signed types and
+// nothing else; for unsigned ones not even that), all of the text, no overflow.
+std::optional<std::uint64_t> decimal(const std::string& text) {
+  std::uint64_t v = 0;
+  if (text.empty() || text.front() < '0' || text.front() > '9') return std::nullopt;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+std::string in_quotes(const std::string& text) { return "'" + text + "'"; }
+
+constexpr std::uint64_t kIntMax = std::uint64_t(std::numeric_limits<int>::max());
+
+}  // namespace
+
+CLI::Validator whole_number(std::uint64_t lo, std::uint64_t hi) {
+  const std::string want = "a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, want](std::string& text) -> std::string {
+        const auto v = decimal(text);
+        if (!v || *v < lo || *v > hi) return "expected " + want + ", got " + in_quotes(text);
+        return "";
+      },
+      want);
+}
+
+CLI::Validator power_of_two(std::uint64_t lo, std::uint64_t hi) {
+  const std::string want = "a power of two in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, want](std::string& text) -> std::string {
+        const auto v = decimal(text);
+        if (!v || *v < lo || *v > hi || (*v & (*v - 1)) != 0) return "expected " + want + ", got " + in_quotes(text);
+        return "";
+      },
+      want);
+}
+
+CLI::Validator perfect_square(const char* zero_meaning) {
+  const std::string want = std::string("a perfect square n*n (1, 4, 9, 16, ...)") +
+                           (zero_meaning ? std::string(" or 0 (") + zero_meaning + ")" : std::string());
+  const bool zero = zero_meaning != nullptr;
+  return CLI::Validator(
+      [zero, want](std::string& text) -> std::string {
+        const auto v = decimal(text);
+        if (v && *v == 0 && zero) return "";
+        bool square = false;
+        if (v && *v >= 1 && *v <= kIntMax) {
+          std::uint64_t n = 1;
+          while (n * n < *v) ++n;
+          square = n * n == *v;
+        }
+        if (!square) return "expected " + want + ", got " + in_quotes(text);
+        return "";
+      },
+      want);
+}
+
+std::optional<Shard> parse_shard(const std::string& text, std::string* why) {
+  const auto slash = text.find('/');
+  const auto fail = [&]() -> std::optional<Shard> {
+    if (why) *why = "expected I/N, whole numbers with 1 <= I <= N <= " + std::to_string(kIntMax) + " (e.g. 2/4), got " +
+                    in_quotes(text);
+    return std::nullopt;
+  };
+  if (slash == std::string::npos) return fail();
+  const auto i = decimal(text.substr(0, slash)), n = decimal(text.substr(slash + 1));
+  if (!i || !n || *i < 1 || *n < 1 || *i > *n || *n > kIntMax) return fail();
+  return Shard{int(*i), int(*n)};
+}
+
+CLI::Validator shard_spec() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::string why;
+        return parse_shard(text, &why) ? "" : why;
+      },
+      "I/N");
+}
 
 void add_context_options(CLI::App& app, gl::ContextOptions& options) {
   app.add_option("--backend", options.backend, "GL context backend")

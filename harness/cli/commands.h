@@ -4,7 +4,9 @@
 // code (see harness/core/error.h) or throws gooch::Error.
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "harness/gl/context.h"
@@ -29,5 +31,27 @@ Run add_bench_command(CLI::App& app);
 
 // The exit-code table printed in --help's footer.
 std::string exit_code_help();
+
+// Validators for numeric options, run by CLI11 on the option's text before it
+// is converted, so a bad value is exit 5 (usage) with "--option: what was
+// expected, got 'text'" and nothing runs. CLI11's own conversion accepts what
+// these refuse: a sign on an unsigned option (-1 wraps to 2^64 - 1), values
+// past the type (wrapped or cut), hex; so every numeric option of gooch goes
+// through one of them.
+// A decimal whole number in [lo, hi], digits only.
+CLI::Validator whole_number(std::uint64_t lo, std::uint64_t hi);
+// A whole number in [lo, hi] that is a power of two (MSAA sample counts).
+CLI::Validator power_of_two(std::uint64_t lo, std::uint64_t hi);
+// A perfect square n*n in [1, INT_MAX] (supersampling grids), or 0 where
+// `zero_meaning` is given (it says what 0 does).
+CLI::Validator perfect_square(const char* zero_meaning = nullptr);
+
+// --shard I/N: whole numbers with 1 <= I <= N <= INT_MAX.
+struct Shard {
+  int index = 1, count = 1;
+};
+// The shard of `text`, or nullopt with `why` saying what was expected.
+std::optional<Shard> parse_shard(const std::string& text, std::string* why = nullptr);
+CLI::Validator shard_spec();
 
 }  // namespace gooch::cli

@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "harness/cli/commands.h"
@@ -25,8 +26,14 @@ Run add_sample_command(CLI::App& app) {
   auto o = std::make_shared<SampleOptions>();
   add_context_options(app, o->context);
   app.add_option("--out", o->out, "image to write (.png, .exr, .tif)")->capture_default_str();
-  app.add_option("--size", o->size, "width and height in pixels")->capture_default_str();
-  app.add_option("--samples", o->samples, "MSAA samples: 1, 2 or 4")->capture_default_str();
+  // Sizes past the target limit (8192) and sample counts past GL_MAX_SAMPLES
+  // are the GL's to refuse (exit 9, unsupported); malformed ones are usage.
+  app.add_option("--size", o->size, "width and height in pixels")
+      ->check(whole_number(1, std::numeric_limits<int>::max()))
+      ->capture_default_str();
+  app.add_option("--samples", o->samples, "MSAA samples: 1, 2 or 4 (more where the GL allows)")
+      ->check(power_of_two(1, 64))
+      ->capture_default_str();
   return [o]() {
     auto ctx = gl::create_context(o->context);
     const models::Mesh sphere = models::uv_sphere(96, 48);

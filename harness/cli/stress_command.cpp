@@ -1,6 +1,8 @@
 // gooch stress: the numerical-stability suite (harness/stress/stress_suite.h),
 // one line a case; exit code the worst case status (0 pass, 2 fail).
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "harness/cli/commands.h"
@@ -15,7 +17,9 @@ Run add_stress_command(CLI::App& app) {
   add_context_options(app, *context);
   app.add_flag("--quick", options->quick, "2^20 evaluations per model (CTest's size) instead of 2^22");
   app.add_option("--filter", options->filter, "only cases matching these globs (comma-separated), e.g. 'lighting.*.gl'");
-  app.add_option("--seed", options->seed, "seed of the random inputs")->capture_default_str();
+  app.add_option("--seed", options->seed, "seed of the random inputs")
+      ->check(whole_number(0, std::numeric_limits<std::uint64_t>::max()))
+      ->capture_default_str();
   app.add_flag("--cpu-only", *cpu_only, "only the CPU lighting cases (no GL context)");
   return [options, context, cpu_only]() {
     std::unique_ptr<gl::Context> ctx;

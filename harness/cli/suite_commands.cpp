@@ -37,19 +37,17 @@ void add_suite_options(CLI::App& app, SuiteOptions& o, bool needs_suite = true) 
   add_context_options(app, o.context);
   if (needs_suite) app.add_option("suite", o.suite, "suite.toml, or the folder that holds it")->required();
   app.add_option("--case", o.run.case_glob, "only cases whose names match these globs (comma-separated)");
-  app.add_option("--shard", o.shard, "run share I of N of the cases (deterministic), e.g. 2/4");
+  app.add_option("--shard", o.shard, "run share I of N of the cases (deterministic), e.g. 2/4")->check(shard_spec());
   app.add_flag("--explain", o.run.explain, "print each case's render plan");
 }
 
-void parse_shard(const SuiteOptions& o, runner::RunOptions& run) {
+void apply_shard(const SuiteOptions& o, runner::RunOptions& run) {
   if (o.shard.empty()) return;
-  int i = 0, n = 0;
-  char extra = 0;
-  if (std::sscanf(o.shard.c_str(), "%d/%d%c", &i, &n, &extra) != 2 || n < 1 || i < 1 || i > n) {
-    throw Error(ExitCode::usage, "--shard '" + o.shard + "': expected I/N with 1 <= I <= N, e.g. 2/4");
-  }
-  run.shard_index = i;
-  run.shard_count = n;
+  std::string why;
+  const std::optional<Shard> shard = parse_shard(o.shard, &why);
+  if (!shard) throw Error(ExitCode::usage, "--shard: " + why);  // the option's validator said so first
+  run.shard_index = shard->index;
+  run.shard_count = shard->count;
 }
 
 std::string default_out(const suite::Suite& s, const char* what) { return (fs::path("out") / what / s.name).string(); }
@@ -58,7 +56,7 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
   const suite::Suite s = suite::load_suite(o.suite);
   runner::RunOptions run = o.run;
   run.mode = mode;
-  parse_shard(o, run);
+  apply_shard(o, run);
   run.out_dir = o.out.empty() ? default_out(s, what) : o.out;
   if (mode == runner::Mode::check) {
     // check never writes into references/: refuse an output folder inside the suite's.
@@ -127,6 +125,7 @@ Run add_check_command(CLI::App& app) {
   app.add_option("--spp", o->spp,
                  "ground truth: samples a pixel (a square: 1, 4, 9, 16, ...); 0: at the GL target's own sample "
                  "positions")
+      ->check(perfect_square("at the GL target's own sample positions"))
       ->capture_default_str();
   return [o]() { return run_mode(*o, runner::Mode::check, "check"); };
 }
@@ -143,7 +142,9 @@ Run add_truth_command(CLI::App& app) {
   app.add_option("suite", o->suite, "suite.toml, or the folder that holds it")->required();
   app.add_option("--case", o->run.case_glob, "only cases whose names match these globs (comma-separated)");
   o->spp = 16;
-  app.add_option("--spp", o->spp, "samples a pixel (a square: 1, 4, 9, 16, ...)")->capture_default_str();
+  app.add_option("--spp", o->spp, "samples a pixel (a square: 1, 4, 9, 16, ...)")
+      ->check(perfect_square())
+      ->capture_default_str();
   app.add_option("--out", o->out, "folder for the EXR images (default out/truth/<suite>)");
   return [o]() {
     const suite::Suite s = suite::load_suite(o->suite);

@@ -73,5 +73,45 @@ TEST(HostileValues, EveryCorpusSuiteIsRefusedWhenReadWithItsPositionAndRange) {
   fs::remove_all(scratch);
 }
 
+// corpus/command_lines.txt: values every subcommand's numeric options must
+// refuse with exit 5, naming the option and what it expects, before running
+// (nothing is written to {out}).
+TEST(HostileValues, CommandLineValuesAreRefusedNamingTheOption) {
+  std::ifstream in(fs::path(GOOCH_SOURCE_DIR) / "tests" / "reliability" / "corpus" / "command_lines.txt");
+  ASSERT_TRUE(in);
+  const fs::path out = fs::temp_directory_path() / ("gooch-hostile-cli-" + std::to_string(getpid()));
+  const std::string suite = (fs::path(GOOCH_SOURCE_DIR) / "references" / "paper").string();
+  const auto trim = [](std::string t) {
+    t.erase(0, t.find_first_not_of(' '));
+    t.erase(t.find_last_not_of(' ') + 1);
+    return t;
+  };
+  const auto replace_all = [](std::string t, const std::string& from, const std::string& to) {
+    for (std::size_t at = t.find(from); at != std::string::npos; at = t.find(from, at + to.size())) {
+      t.replace(at, from.size(), to);
+    }
+    return t;
+  };
+  int cases = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t a = line.find('|'), b = line.find('|', a + 1);
+    ASSERT_NE(b, std::string::npos) << "malformed line: " << line;
+    const int code = std::stoi(line.substr(0, a));
+    const std::string args =
+        replace_all(replace_all(trim(line.substr(a + 1, b - a - 1)), "{suite}", "'" + suite + "'"), "{out}",
+                    "'" + out.string() + "'");
+    const std::string message = trim(line.substr(b + 1));
+    SCOPED_TRACE(args);
+    const testing::CommandResult r = testing::run_gooch(args);
+    EXPECT_EQ(r.code, code) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << "should say\n  " << message << "\nbut said\n  " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "wrote " << out;
+    ++cases;
+  }
+  EXPECT_GE(cases, 20);
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace gooch
