@@ -9,12 +9,14 @@
 // (several expect-message lines may be given; each must appear in stderr).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
-#include "tests/support/run_gooch.h"
+#include "tests/reliability/gooch_process.h"
 
 namespace gooch {
 namespace {
@@ -59,8 +61,7 @@ TEST(HostileValues, EveryCorpusSuiteIsRefusedWhenReadWithItsPositionAndRange) {
     ASSERT_FALSE(want.messages.empty()) << "no '# expect-message:' line";
     for (const char* command : {"check", "render", "truth"}) {
       const fs::path out = scratch / command;
-      const testing::CommandResult r = testing::run_gooch(std::string(command) + " '" + file.string() + "' --out '" +
-                                                 out.string() + "'");
+      const testing::GoochRun r = testing::run_gooch({command, file.string(), "--out", out.string()});
       EXPECT_EQ(r.code, want.exit_code) << command << ": " << r.err;
       for (const std::string& m : want.messages) {
         EXPECT_NE(r.err.find(m), std::string::npos) << command << " should say\n  " << m << "\nbut said\n  " << r.err;
@@ -86,24 +87,23 @@ TEST(HostileValues, CommandLineValuesAreRefusedNamingTheOption) {
     t.erase(t.find_last_not_of(' ') + 1);
     return t;
   };
-  const auto replace_all = [](std::string t, const std::string& from, const std::string& to) {
-    for (std::size_t at = t.find(from); at != std::string::npos; at = t.find(from, at + to.size())) {
-      t.replace(at, from.size(), to);
-    }
-    return t;
-  };
   int cases = 0;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
     const std::size_t a = line.find('|'), b = line.find('|', a + 1);
     ASSERT_NE(b, std::string::npos) << "malformed line: " << line;
     const int code = std::stoi(line.substr(0, a));
-    const std::string args =
-        replace_all(replace_all(trim(line.substr(a + 1, b - a - 1)), "{suite}", "'" + suite + "'"), "{out}",
-                    "'" + out.string() + "'");
+    // Arguments split at spaces; {suite} and {out} stand for paths.
+    std::vector<std::string> args;
+    std::istringstream words(trim(line.substr(a + 1, b - a - 1)));
+    for (std::string w; words >> w;) {
+      if (const std::size_t at = w.find("{suite}"); at != std::string::npos) w.replace(at, 7, suite);
+      if (const std::size_t at = w.find("{out}"); at != std::string::npos) w.replace(at, 5, out.string());
+      args.push_back(w);
+    }
     const std::string message = trim(line.substr(b + 1));
-    SCOPED_TRACE(args);
-    const testing::CommandResult r = testing::run_gooch(args);
+    SCOPED_TRACE(line.substr(a + 1, b - a - 1));
+    const testing::GoochRun r = testing::run_gooch(args);
     EXPECT_EQ(r.code, code) << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << "should say\n  " << message << "\nbut said\n  " << r.err;
     EXPECT_FALSE(fs::exists(out)) << "wrote " << out;

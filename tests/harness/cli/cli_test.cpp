@@ -1,5 +1,6 @@
 // The gooch command end to end: documented exit codes and messages.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,13 +10,33 @@
 
 #include "harness/core/error.h"
 #include "tests/support/gl_test.h"
-#include "tests/support/run_gooch.h"
 
 namespace gooch {
 namespace {
 
-using Result = testing::CommandResult;
-using testing::run_gooch;
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result run_gooch(const std::string& args) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path();
+  const std::string out = (dir / ("gooch-cli-out-" + std::to_string(getpid()))).string();
+  const std::string err = (dir / ("gooch-cli-err-" + std::to_string(getpid()))).string();
+  const std::string cmd = std::string(GOOCH_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  const auto slurp = [](const std::string& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  };
+  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
 
 TEST(Cli, HelpListsSubcommandsAndExitCodes) {
   const Result r = run_gooch("--help");
