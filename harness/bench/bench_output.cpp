@@ -1,8 +1,10 @@
 #include "harness/bench/bench_output.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -127,18 +129,57 @@ std::string gnuplot_string(const std::string& s) {
 
 // posix_spawnp rather than std::system: no shell, so no quoting of paths, and
 // a missing gnuplot shows as ENOENT instead of the shell's exit code 127.
-void run_gnuplot(const std::vector<std::string>& args, const fs::path& log) {
+// gnuplot draws to its stdout (output='/dev/stdout') and logs to its stderr,
+// both pipes read here: the plot and the log reach the disk only through
+// write_file_atomically, so a full disk is reported, never a short PNG that
+// gnuplot's own unchecked writes would leave. Returns the PNG's bytes and
+// writes the log to `log`.
+std::string run_gnuplot(const std::vector<std::string>& args, const fs::path& log) {
   std::vector<char*> argv;
   std::vector<std::string> storage = args;
   for (std::string& a : storage) argv.push_back(a.data());
   argv.push_back(nullptr);
+  int out_pipe[2], err_pipe[2];
+  if (pipe2(out_pipe, O_CLOEXEC) != 0) throw Error(ExitCode::output, std::string("bench plot: pipe: ") + std::strerror(errno));
+  if (pipe2(err_pipe, O_CLOEXEC) != 0) {
+    close(out_pipe[0]), close(out_pipe[1]);
+    throw Error(ExitCode::output, std::string("bench plot: pipe: ") + std::strerror(errno));
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawn_file_actions_adddup2(&actions, out_pipe[1], 1);
+  posix_spawn_file_actions_adddup2(&actions, err_pipe[1], 2);
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  close(out_pipe[1]);
+  close(err_pipe[1]);
+  std::string png, text;
+  if (rc == 0) {
+    // Both pipes at once, so that neither fills while the other is read.
+    pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
+    std::string* sinks[2] = {&png, &text};
+    int open_pipes = 2;
+    char buf[1 << 16];
+    while (open_pipes > 0) {
+      if (poll(fds, 2, -1) < 0) {
+        if (errno == EINTR) continue;
+        break;
+      }
+      for (int k = 0; k < 2; ++k) {
+        if (fds[k].fd < 0 || !(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+        const ssize_t n = read(fds[k].fd, buf, sizeof buf);
+        if (n > 0) {
+          sinks[k]->append(buf, std::size_t(n));
+        } else if (n == 0 || errno != EINTR) {
+          fds[k].fd = -1;
+          --open_pipes;
+        }
+      }
+    }
+  }
+  close(out_pipe[0]);
+  close(err_pipe[0]);
   if (rc == ENOENT) {
     throw Error(ExitCode::unsupported,
                 "bench plot: gnuplot is not installed (Debian: apt-get install gnuplot-nox); the tables are written");
@@ -147,12 +188,11 @@ void run_gnuplot(const std::vector<std::string>& args, const fs::path& log) {
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::ifstream f(log);
-    std::stringstream text;
-    text << f.rdbuf();
-    throw Error(ExitCode::output, "bench plot: gnuplot failed (" + log.string() + "):\n" + text.str());
+  write_text_atomically(log, text);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || png.empty()) {
+    throw Error(ExitCode::output, "bench plot: gnuplot failed (" + log.string() + "):\n" + text);
   }
+  return png;
 }
 
 std::string index_page(const std::vector<BenchRow>& rows, const std::string& suite_name, const OutputFiles& files) {
@@ -307,7 +347,7 @@ OutputFiles write_bench_outputs(const std::vector<BenchRow>& rows, const std::st
   write_text_atomically(front_rms, front_data(rows, cases, false));
   write_text_atomically(front_flip, front_data(rows, cases, true));
   const fs::path script = plot_script_path();
-  if (!fs::exists(script)) {
+  if (!input_exists(script)) {
     throw Error(ExitCode::input, "bench plot: the gnuplot script " + script.string() +
                                      " does not exist (set GOOCH_PLOT_SCRIPT to tools/plot_bench.gp)");
   }
@@ -319,10 +359,11 @@ OutputFiles write_bench_outputs(const std::vector<BenchRow>& rows, const std::st
   const std::string settings = "points=" + gnuplot_string(points.string()) +
                                "; front_rms=" + gnuplot_string(front_rms.string()) +
                                "; front_flip=" + gnuplot_string(front_flip.string()) +
-                               "; output=" + gnuplot_string(files.plot.string()) +
+                               "; output='/dev/stdout'" +
                                "; cases=" + gnuplot_string(names) + "; ncases=" + std::to_string(cases.size()) +
                                "; title_text=" + gnuplot_string("gooch bench: " + suite_name);
-  run_gnuplot({"gnuplot", "-e", settings, script.string()}, out_dir / "bench_gnuplot.log");
+  write_file_atomically(files.plot, run_gnuplot({"gnuplot", "-e", settings, script.string()},
+                                                out_dir / "bench_gnuplot.log"));
   write_text_atomically(files.index, index_page(rows, suite_name, files));
   return files;
 }

@@ -18,6 +18,7 @@ Run add_bench_command(CLI::App& app) {
     gl::ContextOptions context;
     std::string suite, out;
     bench::BenchOptions bench;
+    suite::LoadOptions load;
   };
   auto o = std::make_shared<Options>();
   add_context_options(app, o->context);
@@ -28,14 +29,15 @@ Run add_bench_command(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--out", o->out, "folder for bench.csv, bench.json, bench.png and index.html (default out/bench/<suite>)");
   app.add_flag("--quick", o->bench.quick, "tiny resolutions and two values a knob (for tests)");
+  add_read_outside_suite_option(app, o->load);
   app.add_option("--truth-spp", o->bench.truth_spp, "ground-truth samples a pixel (a square: 4, 9, 16, 36, ...)")
       ->check(perfect_square())
       ->capture_default_str();
   return [o]() {
-    const suite::Suite s = suite::load_suite(o->suite);
-    const fs::path out = o->out.empty() ? fs::path("out") / "bench" / s.name : fs::path(o->out);
+    const suite::Suite s = suite::load_suite(o->suite, o->load);
+    const fs::path out = output_folder(s, o->out, "bench");
     bench::BenchOptions options = o->bench;
-    options.truth_cache_dir = fs::path("out") / "truth-cache";
+    options.truth_cache_dir = truth_cache_folder(s, "bench");
     options.console = stdout;
     auto ctx = gl::create_context(o->context);
     runner::GlCaseRenderer renderer(*ctx);

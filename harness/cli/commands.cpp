@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "harness/core/error.h"
+#include "harness/core/paths.h"
 
 namespace gooch::cli {
 
@@ -99,6 +100,25 @@ void add_context_options(CLI::App& app, gl::ContextOptions& options) {
       ->capture_default_str()
       ->group("GL context");
   app.add_flag("--gl-debug", options.debug, "debug context; print KHR_debug messages")->group("GL context");
+}
+
+void add_read_outside_suite_option(CLI::App& app, suite::LoadOptions& options) {
+  app.add_flag("--read-outside-suite", options.read_outside_suite,
+               "let the suite's reference and mesh paths lie outside its folder (reading only: bless still "
+               "writes only inside it)");
+}
+
+std::filesystem::path output_folder(const suite::Suite& s, const std::string& out, const char* command) {
+  const std::filesystem::path folder =
+      out.empty() ? std::filesystem::path("out") / command / file_stem(s.name) : std::filesystem::path(out);
+  refuse_output_inside_suite(folder, s.dir, command, out.empty() ? "the default output folder" : "--out");
+  return folder;
+}
+
+std::filesystem::path truth_cache_folder(const suite::Suite& s, const char* command) {
+  const std::filesystem::path folder = std::filesystem::path("out") / "truth-cache";
+  refuse_output_inside_suite(folder, s.dir, command, "the ground-truth cache");
+  return folder;
 }
 
 std::string exit_code_help() {

@@ -5,11 +5,13 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
 
 #include "harness/gl/context.h"
+#include "harness/suite/suite_file.h"
 
 namespace gooch::cli {
 
@@ -17,6 +19,19 @@ using Run = std::function<int()>;
 
 // --backend, --device, --gl-debug on a subcommand.
 void add_context_options(CLI::App& app, gl::ContextOptions& options);
+
+// --read-outside-suite on a command that loads a suite (suite::LoadOptions).
+void add_read_outside_suite_option(CLI::App& app, suite::LoadOptions& options);
+
+// Where a command on suite `s` writes: `out` when given, else
+// out/<command>/<the suite's name as a file name>. Refused (exit 5) when it is
+// the suite's folder or lies inside it: only bless writes there
+// (harness/core/paths.h).
+std::filesystem::path output_folder(const suite::Suite& s, const std::string& out, const char* command);
+
+// The ground truth's cache, out/truth-cache in the working folder; refused
+// like an output folder when that lies inside the suite's folder.
+std::filesystem::path truth_cache_folder(const suite::Suite& s, const char* command);
 
 Run add_info_command(CLI::App& app);
 Run add_sample_command(CLI::App& app);

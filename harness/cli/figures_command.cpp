@@ -9,6 +9,7 @@
 #include "harness/cli/commands.h"
 #include "harness/core/error.h"
 #include "harness/core/files.h"
+#include "harness/core/paths.h"
 #include "harness/image_io/image_backend.h"
 #include "harness/image_io/image_io.h"
 #include "harness/report/html_report.h"
@@ -25,6 +26,7 @@ struct FiguresOptions {
   gl::ContextOptions context;
   std::string suite = std::string(GOOCH_SOURCE_DIR) + "/references/paper";
   std::string out = "out/figures";
+  suite::LoadOptions load;
 };
 
 Run add_figures_command(CLI::App& app) {
@@ -32,10 +34,11 @@ Run add_figures_command(CLI::App& app) {
   add_context_options(app, o->context);
   app.add_option("--suite", o->suite, "the suite whose [[figure]] tables to draw")->capture_default_str();
   app.add_option("--out", o->out, "output folder")->capture_default_str();
+  add_read_outside_suite_option(app, o->load);
   return [o]() {
-    const suite::Suite s = suite::load_suite(o->suite);
+    const suite::Suite s = suite::load_suite(o->suite, o->load);
     if (s.figures.empty()) throw Error(ExitCode::input, s.file.string() + ": the suite has no [[figure]] tables");
-    const fs::path out = o->out;
+    const fs::path out = output_folder(s, o->out, "figures");
     std::error_code ec;
     fs::create_directories(out / "cases", ec);
     if (ec) throw Error(ExitCode::output, (out / "cases").string() + ": cannot create: " + ec.message());
@@ -49,7 +52,7 @@ Run add_figures_command(CLI::App& app) {
         for (const std::string& name : row) {
           if (images.count(name)) continue;
           images[name] = renderer.render(*s.find(name));
-          write_image((out / "cases" / (name + ".png")).string(), images[name]);
+          write_image(output_file(out / "cases", name, ".png").string(), images[name]);
         }
       }
     }
@@ -88,7 +91,7 @@ Run add_figures_command(CLI::App& app) {
         }
         rows.push_back(std::move(cells));
       }
-      const std::string file = f.name + ".png";
+      const std::string file = output_file("", f.name, ".png").string();
       write_image((out / file).string(), runner::compose_sheet(f.title, f.caption, rows));
       std::printf("wrote %s\n", (out / file).string().c_str());
       html += "<h2>" + report::escape_html(f.title) + "</h2>\n<p>" + report::escape_html(f.caption) + "</p>\n";

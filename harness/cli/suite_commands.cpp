@@ -7,6 +7,7 @@
 
 #include "harness/cli/commands.h"
 #include "harness/core/error.h"
+#include "harness/core/paths.h"
 #include "harness/image_io/image_backend.h"
 #include "harness/image_io/image_io.h"
 #include "harness/report/html_report.h"
@@ -31,6 +32,7 @@ struct SuiteOptions {
   std::string shard;
   std::string against = "reference";
   int spp = 0;
+  suite::LoadOptions load;
 };
 
 void add_suite_options(CLI::App& app, SuiteOptions& o, bool needs_suite = true) {
@@ -39,6 +41,7 @@ void add_suite_options(CLI::App& app, SuiteOptions& o, bool needs_suite = true) 
   app.add_option("--case", o.run.case_glob, "only cases whose names match these globs (comma-separated)");
   app.add_option("--shard", o.shard, "run share I of N of the cases (deterministic), e.g. 2/4")->check(shard_spec());
   app.add_flag("--explain", o.run.explain, "print each case's render plan");
+  add_read_outside_suite_option(app, o.load);
 }
 
 void apply_shard(const SuiteOptions& o, runner::RunOptions& run) {
@@ -50,23 +53,14 @@ void apply_shard(const SuiteOptions& o, runner::RunOptions& run) {
   run.shard_count = shard->count;
 }
 
-std::string default_out(const suite::Suite& s, const char* what) { return (fs::path("out") / what / s.name).string(); }
-
 int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
-  const suite::Suite s = suite::load_suite(o.suite);
+  const suite::Suite s = suite::load_suite(o.suite, o.load);
   runner::RunOptions run = o.run;
   run.mode = mode;
   apply_shard(o, run);
-  run.out_dir = o.out.empty() ? default_out(s, what) : o.out;
-  if (mode == runner::Mode::check) {
-    // check never writes into references/: refuse an output folder inside the suite's.
-    const fs::path out = fs::weakly_canonical(run.out_dir), dir = fs::weakly_canonical(s.dir);
-    const auto rel = out.lexically_relative(dir);
-    if (!rel.empty() && *rel.begin() != "..") {
-      throw Error(ExitCode::usage, "--out " + run.out_dir.string() + " lies inside the suite folder " + s.dir.string() +
-                                       "; check never writes there");
-    }
-  }
+  // bless writes only references and provenance, inside the suite's folder;
+  // the others only into their output folder, never the suite's.
+  if (mode != runner::Mode::bless) run.out_dir = output_folder(s, o.out, what);
   auto ctx = gl::create_context(o.context);
   // OpenImageIO loads on a worker while the first cases render (after the
   // context: both would hold the dynamic loader's lock), unless an
@@ -78,7 +72,7 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
     run.against_truth = true;
     runner::TruthSettings truth;
     truth.spp = o.spp;
-    truth.cache_dir = fs::path("out") / "truth-cache";
+    truth.cache_dir = truth_cache_folder(s, what);
     if (o.spp == 0) {
       // Sample where GL does: coverage at silhouettes and lines then compares like for like.
       for (int n : {1, 2, 4}) truth.sample_positions[n] = renderer.sample_positions(n);
@@ -146,15 +140,16 @@ Run add_truth_command(CLI::App& app) {
       ->check(perfect_square())
       ->capture_default_str();
   app.add_option("--out", o->out, "folder for the EXR images (default out/truth/<suite>)");
+  add_read_outside_suite_option(app, o->load);
   return [o]() {
-    const suite::Suite s = suite::load_suite(o->suite);
-    const fs::path out = o->out.empty() ? fs::path(default_out(s, "truth")) : fs::path(o->out);
+    const suite::Suite s = suite::load_suite(o->suite, o->load);
+    const fs::path out = output_folder(s, o->out, "truth");
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec) throw Error(ExitCode::output, out.string() + ": cannot create: " + ec.message());
     runner::TruthSettings truth;
     truth.spp = o->spp;
-    truth.cache_dir = fs::path("out") / "truth-cache";
+    truth.cache_dir = truth_cache_folder(s, "truth");
     for (const suite::CaseSpec* c : suite::select_cases(s, o->run.case_glob)) {
       const models::Mesh mesh = runner::load_case_mesh(c->model);
       std::optional<models::EdgeClassification> edges;
@@ -167,7 +162,7 @@ Run add_truth_command(CLI::App& app) {
       WriteOptions w;
       w.depth = PixelDepth::f32;
       w.metadata["gooch:truth"] = "spp " + std::to_string(truth.spp);
-      const std::string path = (out / (c->name + ".exr")).string();
+      const std::string path = output_file(out, c->name, ".exr").string();
       write_image(path, image, w);
       std::printf("wrote %s\n", path.c_str());
     }

@@ -1,2 +1,2 @@
-add_library(gooch_core STATIC error.cpp files.cpp)
+add_library(gooch_core STATIC error.cpp files.cpp paths.cpp)
 gooch_target_defaults(gooch_core)

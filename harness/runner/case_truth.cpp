@@ -4,6 +4,8 @@
 #include <cstdio>
 
 #include "harness/core/error.h"
+#include "harness/core/files.h"
+#include "harness/core/paths.h"
 #include "harness/image_io/image_io.h"
 #include "harness/runner/case_hash.h"
 #include "harness/runner/case_renderer.h"
@@ -53,8 +55,8 @@ ImageF render_case_truth(const suite::CaseSpec& spec, const models::Mesh& mesh,
                          const models::EdgeClassification* edges, const TruthSettings& settings) {
   fs::path cached;
   if (!settings.cache_dir.empty()) {
-    cached = settings.cache_dir / (spec.name + "-" + truth_cache_key(spec, mesh, settings) + ".exr");
-    if (fs::exists(cached)) return read_image(cached.string());
+    cached = output_file(settings.cache_dir, spec.name, "-" + truth_cache_key(spec, mesh, settings) + ".exr");
+    if (input_exists(cached)) return read_image(cached.string());
   }
   const CaseView view = case_view(spec, mesh);
   truth::TruthScene scene;

@@ -10,6 +10,7 @@
 #include "harness/compare/image_compare.h"
 #include "harness/core/error.h"
 #include "harness/core/files.h"
+#include "harness/core/paths.h"
 #include "harness/image_io/image_io.h"
 #include "harness/report/console.h"
 #include "harness/report/html_report.h"
@@ -29,17 +30,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-
-// Case names become file names: keep them portable.
-std::string file_stem(const std::string& name) {
-  std::string s = name;
-  for (char& c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-                    c == '_' || c == '.';
-    if (!ok) c = '_';
-  }
-  return s;
-}
 
 void ensure_dir(const fs::path& dir) {
   std::error_code ec;
@@ -123,7 +113,8 @@ std::string colour_note(const suite::CaseSpec& spec) {
                           : "display values, no transfer function (as SIG98 shades)";
 }
 
-report::CaseResult bless_case(const suite::CaseSpec& spec, const ImageF& actual, const RunOptions& options,
+report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& spec, const ImageF& actual,
+                              const RunOptions& options,
                               const Provenance& provenance, report::CaseResult result) {
   const auto t0 = std::chrono::steady_clock::now();
   std::string before = "new";
@@ -148,6 +139,12 @@ report::CaseResult bless_case(const suite::CaseSpec& spec, const ImageF& actual,
     }
   }
   ensure_dir(spec.reference.parent_path());
+  fs::path prov_path = spec.reference;
+  prov_path.replace_extension(".provenance.json");
+  // Checked again right before the writes: a symbolic link swapped in since
+  // the suite was read cannot lead bless out of the suite's folder.
+  require_inside(spec.reference, suite.dir, "bless");
+  require_inside(prov_path, suite.dir, "bless");
   WriteOptions w;
   w.metadata["gooch:case"] = spec.name;
   w.metadata["gooch:colour"] = colour_note(spec);
@@ -157,8 +154,6 @@ report::CaseResult bless_case(const suite::CaseSpec& spec, const ImageF& actual,
   prov["case"] = spec.name;
   prov["reference"] = spec.reference.filename().string();
   prov["parameters"] = spec.describe();
-  fs::path prov_path = spec.reference;
-  prov_path.replace_extension(".provenance.json");
   write_text_atomically(prov_path, prov.dump(2) + "\n");
   result.status = Status::pass;
   result.message = "blessed (" + before + ")";
@@ -191,7 +186,17 @@ std::vector<const suite::CaseSpec*> run_cases(const suite::Suite& suite, const R
 report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer, const RunOptions& options,
                              const ReferenceSource& references) {
   const std::vector<const suite::CaseSpec*> cases = run_cases(suite, options);
-  ensure_dir(options.out_dir);
+  if (options.mode == Mode::bless) {
+    // bless writes references and provenance, and only inside the suite's
+    // folder: with --read-outside-suite a reference may lie outside it, and
+    // then nothing is rendered or written (require_inside checks each write
+    // again).
+    for (const suite::CaseSpec* c : cases) {
+      require_inside(c->reference, suite.dir, "bless (case '" + c->name + "')");
+    }
+  } else {
+    ensure_dir(options.out_dir);  // bless has no output folder
+  }
   if (options.mode == Mode::check) ensure_dir(options.out_dir / "images");
   const Provenance provenance = current_provenance(renderer.context().info());
 
@@ -278,9 +283,9 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
         break;
       case Mode::bless:
         pending = std::async(std::launch::async,
-                             [&c, &options, &provenance, img = std::move(image), r = std::move(result)]() mutable {
+                             [&suite, &c, &options, &provenance, img = std::move(image), r = std::move(result)]() mutable {
                                try {
-                                 return bless_case(c, img, options, provenance, r);
+                                 return bless_case(suite, c, img, options, provenance, r);
                                } catch (const Error& e) {
                                  if (e.code() == ExitCode::output) throw;
                                  r.status = Status::error;
@@ -292,7 +297,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
       case Mode::render:
         pending = std::async(std::launch::async, [&c, &options, img = std::move(image), r = std::move(result)]() mutable {
           try {
-            const std::string path = (options.out_dir / (file_stem(c.name) + ".png")).string();
+            const std::string path = output_file(options.out_dir, c.name, ".png").string();
             WriteOptions w;
             w.metadata["gooch:case"] = c.name;
             w.metadata["gooch:colour"] = colour_note(c);

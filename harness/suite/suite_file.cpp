@@ -1,17 +1,20 @@
 #include "harness/suite/suite_file.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
+#include <map>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
 #include <type_traits>
 
 #include "harness/core/error.h"
+#include "harness/core/files.h"
+#include "harness/core/paths.h"
 
 namespace gooch::suite {
 namespace fs = std::filesystem;
@@ -187,10 +190,29 @@ constexpr double kMinScale = 1e-6, kMaxScale = 1e10;
 constexpr double kMaxTranslateOverScale = 1e4;
 constexpr double kMaxTranslate = kMaxTranslateOverScale * kMaxScale;
 
-// Each read_* applies the keys present in one table to the case; the suite's
-// [defaults] are applied first and the case's own table second, so a case
-// overrides defaults key by key and every message points at the line that
-// set the value.
+// A path a suite names (a mesh `file`, a `reference`), relative to its
+// folder: no control characters (a NUL would cut the path short), and it
+// must resolve inside the folder, symbolic links followed, unless the
+// command was given --read-outside-suite (reading only: bless checks again
+// before it writes, see suite_runner.cpp).
+fs::path suite_path(const Reader& r, const toml::node* n, const std::string& key, const std::string& text,
+                    const fs::path& dir, const LoadOptions& options) {
+  if (const std::string problem = path_problem(text); !problem.empty()) r.fail(n, key, problem);
+  const fs::path path = fs::absolute(dir / text).lexically_normal();
+  bool inside = false;
+  try {
+    inside = resolves_inside(path, dir);
+  } catch (const Error& e) {
+    r.fail(n, key, e.what());
+  }
+  if (!inside && !options.read_outside_suite) {
+    r.fail(n, key, path.string() + " resolves outside the suite folder " + dir.string() +
+                       " (symbolic links followed); a suite reads only inside its folder unless the command is "
+                       "given --read-outside-suite");
+  }
+  return path;
+}
+
 // The shape a procedural name means, from the table the generators share
 // (models/procedural.h); an unknown name fails at `node`, listing the names.
 const models::ProceduralShape& procedural_shape(const Reader& r, const toml::node* node, const std::string& key,
@@ -204,7 +226,11 @@ const models::ProceduralShape& procedural_shape(const Reader& r, const toml::nod
   return *shape;
 }
 
-void read_model(Reader& r, CaseSpec& c, const fs::path& dir) {
+// Each read_* applies the keys present in one table to the case; the suite's
+// [defaults] are applied first and the case's own table second, so a case
+// overrides defaults key by key and every message points at the line that
+// set the value.
+void read_model(Reader& r, CaseSpec& c, const fs::path& dir, const LoadOptions& options) {
   const toml::node* n = r.node("model");
   if (!n) return;
   c.model = ModelSpec{};
@@ -221,10 +247,15 @@ void read_model(Reader& r, CaseSpec& c, const fs::path& dir) {
     m.fail(n, "model", "give exactly one of 'procedural' or 'file'");
   }
   if (file) {
-    c.model.file = fs::absolute(dir / *file).lexically_normal();
-    if (!fs::exists(c.model.file)) {
-      m.fail(m.raw().get("file"), "file", "no such model file: " + c.model.file.string());
+    const toml::node* at = m.raw().get("file");
+    c.model.file = suite_path(m, at, "file", *file, dir, options);
+    bool exists = false;
+    try {
+      exists = input_exists(c.model.file);
+    } catch (const Error& e) {
+      m.fail(at, "file", e.what());
     }
+    if (!exists) m.fail(at, "file", "no such model file: " + c.model.file.string());
     m.finish();  // a mesh file takes no tessellation and no shape options
     return;
   }
@@ -363,11 +394,11 @@ void read_tolerance(Reader& r, const char* key, compare::Tolerance& tol) {
 }
 
 void apply_case_table(const toml::table& t, const fs::path& file, const fs::path& dir, const std::string& where,
-                      CaseSpec& c) {
+                      const LoadOptions& options, CaseSpec& c) {
   Reader r(t, file, where);
   r.allow("name");
   if (auto s = r.string("caption")) c.caption = *s;
-  read_model(r, c, dir);
+  read_model(r, c, dir, options);
   if (const toml::table* tr = r.table("transform")) {
     Reader x(*tr, file, r.where() + ": transform");
     if (auto v = x.numbers("rotate", 3, -3600.0, 3600.0)) c.transform.rotate_degrees = vec3_of(*v);
@@ -428,12 +459,12 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
   }
   read_tolerance(r, "tolerance", c.tolerance);
   read_tolerance(r, "truth_tolerance", c.truth_tolerance);
-  if (auto s = r.string("reference")) c.reference = fs::absolute(dir / *s).lexically_normal();
+  if (auto s = r.string("reference")) c.reference = suite_path(r, t.get("reference"), "reference", *s, dir, options);
   r.finish();
 }
 
 CaseSpec read_case(const toml::table* defaults, const toml::table& t, const fs::path& file, const fs::path& dir,
-                   size_t index) {
+                   size_t index, const LoadOptions& options) {
   CaseSpec c;
   const toml::node* n = t.get("name");
   const auto name = n ? n->value_exact<std::string>() : std::nullopt;
@@ -441,9 +472,15 @@ CaseSpec read_case(const toml::table* defaults, const toml::table& t, const fs::
     throw Error(ExitCode::input, position(file, n ? n->source() : t.source()) + ": case " +
                                      std::to_string(index + 1) + ": name: expected a non-empty string");
   }
+  // The name names the case's files (harness/core/paths.h); the message
+  // does not repeat a name holding control characters.
+  if (const std::string problem = name_problem(*name); !problem.empty()) {
+    throw Error(ExitCode::input, position(file, n->source()) + ": case " + std::to_string(index + 1) +
+                                     ": name: " + problem);
+  }
   c.name = *name;
-  if (defaults) apply_case_table(*defaults, file, dir, "defaults (for case '" + c.name + "')", c);
-  apply_case_table(t, file, dir, "case '" + c.name + "'", c);
+  if (defaults) apply_case_table(*defaults, file, dir, "defaults (for case '" + c.name + "')", options, c);
+  apply_case_table(t, file, dir, "case '" + c.name + "'", options, c);
   if (c.model.procedural.empty() && c.model.file.empty()) {
     throw Error(ExitCode::input, position(file, t.source()) + ": case '" + c.name +
                                      "': model: missing (e.g. model = \"sphere\" or model = { file = \"part.obj\" })");
@@ -471,7 +508,14 @@ CaseSpec read_case(const toml::table* defaults, const toml::table& t, const fs::
     throw Error(ExitCode::input, position(file, at ? at->source() : t.source()) + ": case '" + c.name +
                                      "': lighting: " + why);
   }
-  if (c.reference.empty()) c.reference = fs::absolute(dir / (c.name + ".png")).lexically_normal();
+  if (c.reference.empty()) {
+    // Named after the case, so inside the folder by construction, unless a
+    // symbolic link of that name leads out of it.
+    c.reference = output_file(dir, c.name, ".png");
+    Reader r(t, file, "case '" + c.name + "'");
+    r.allow("name");
+    (void)suite_path(r, n, "name", c.reference.filename().string(), dir, options);
+  }
   return c;
 }
 
@@ -552,7 +596,19 @@ std::map<std::string, std::string> CaseSpec::describe() const {
   return d;
 }
 
-Suite parse_suite(const std::string& text, const fs::path& file) {
+namespace {
+
+// Names whose file stems differ only in letter case would share files on
+// file systems that ignore case: the key under which two such names meet.
+std::string folded_stem(const std::string& name) {
+  std::string s = file_stem(name);
+  for (char& ch : s) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
+}  // namespace
+
+Suite parse_suite(const std::string& text, const fs::path& file, const LoadOptions& options) {
   toml::table root;
   try {
     root = toml::parse(text, file.string());
@@ -564,6 +620,10 @@ Suite parse_suite(const std::string& text, const fs::path& file) {
   suite.dir = suite.file.parent_path();
   Reader top(root, file, "suite");
   suite.name = top.string("name").value_or(suite.dir.filename().string());
+  // The suite's name names the default output folders (out/check/<name>).
+  if (const std::string problem = name_problem(suite.name); !problem.empty()) {
+    top.fail(root.get("name"), "name", problem);
+  }
   suite.description = top.string("description").value_or("");
   const toml::node* figures = top.node("figure");
   const toml::table* defaults = top.table("defaults");
@@ -577,16 +637,27 @@ Suite parse_suite(const std::string& text, const fs::path& file) {
   const toml::array* list = cases->as_array();
   if (!list) top.fail(cases, "case", "expected [[case]] tables");
   std::set<std::string> names;
+  std::map<std::string, std::string> folded;      // folded_stem -> name
+  std::map<fs::path, std::string> references;     // reference -> case
   for (size_t i = 0; i < list->size(); ++i) {
     const toml::table* t = (*list)[i].as_table();
     if (!t) top.fail(&(*list)[i], "case", "expected [[case]] tables");
-    CaseSpec c = read_case(defaults, *t, file, suite.dir, i);
-    if (!names.insert(c.name).second) {
-      throw Error(ExitCode::input, position(file, t->source()) + ": case '" + c.name + "': duplicate case name");
+    CaseSpec c = read_case(defaults, *t, file, suite.dir, i, options);
+    const std::string at = position(file, t->get("name")->source()) + ": case '" + c.name + "': ";
+    if (!names.insert(c.name).second) throw Error(ExitCode::input, at + "duplicate case name");
+    if (const auto [it, fresh] = folded.emplace(folded_stem(c.name), c.name); !fresh) {
+      throw Error(ExitCode::input, at + "name: differs from case '" + it->second +
+                                       "' only in letter case; their files would be one on file systems that "
+                                       "ignore case (macOS, Windows)");
+    }
+    if (const auto [it, fresh] = references.emplace(c.reference, c.name); !fresh) {
+      throw Error(ExitCode::input, at + "reference: " + c.reference.string() + " is case '" + it->second +
+                                       "''s reference too; bless would write one over the other");
     }
     suite.cases.push_back(std::move(c));
   }
   if (figures) {
+    std::map<std::string, std::string> figure_stems;  // folded_stem -> name
     const toml::array* fl = figures->as_array();
     if (!fl) top.fail(figures, "figure", "expected [[figure]] tables");
     for (const toml::node& fnode : *fl) {
@@ -596,6 +667,15 @@ Suite parse_suite(const std::string& text, const fs::path& file) {
       Reader r(*ft, file, "figure");
       f.name = r.string("name").value_or("");
       if (f.name.empty()) r.fail(ft, "name", "expected a non-empty string");
+      // The name names the sheet's file (harness/core/paths.h).
+      if (const std::string problem = name_problem(f.name); !problem.empty()) r.fail(ft->get("name"), "name", problem);
+      if (const auto [it, fresh] = figure_stems.emplace(folded_stem(f.name), f.name); !fresh) {
+        r.fail(ft->get("name"), "name",
+               it->second == f.name ? "duplicate figure name '" + f.name + "'"
+                                    : "'" + f.name + "' differs from figure '" + it->second +
+                                          "' only in letter case; their sheets would be one file on file systems "
+                                          "that ignore case");
+      }
       Reader named(*ft, file, "figure '" + f.name + "'");
       named.allow("name");
       f.title = named.string("title").value_or(f.name);
@@ -630,14 +710,13 @@ const CaseSpec* Suite::find(const std::string& case_name) const {
   return nullptr;
 }
 
-Suite load_suite(const fs::path& path) {
+Suite load_suite(const fs::path& path, const LoadOptions& options) {
   fs::path file = path;
-  if (fs::is_directory(file)) file /= "suite.toml";
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(ExitCode::input, file.string() + ": cannot read suite file: " + std::strerror(errno));
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_suite(text.str(), file);
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) file /= "suite.toml";
+  // read_input_file: a FIFO or a device named as the suite is refused at
+  // once, a symbolic link loop is an input error naming the path.
+  return parse_suite(read_input_file(file, kMaxSuiteFileBytes, "suite file"), file, options);
 }
 
 bool glob_match(const std::string& pattern, const std::string& name) {

@@ -14,10 +14,22 @@
 
 namespace gooch::suite {
 
-// `path` is a suite.toml or a folder holding one.
-Suite load_suite(const std::filesystem::path& path);
+struct LoadOptions {
+  // `reference` and mesh `file` paths may resolve outside the suite's folder
+  // (the --read-outside-suite option of the suite commands). Reading only:
+  // bless never writes outside the folder.
+  bool read_outside_suite = false;
+};
+
+// `path` is a suite.toml or a folder holding one; the file is read by
+// read_input_file (a regular file of at most kMaxSuiteFileBytes).
+Suite load_suite(const std::filesystem::path& path, const LoadOptions& options = {});
 // Parses suite text; `file` names it in messages and anchors relative paths.
-Suite parse_suite(const std::string& text, const std::filesystem::path& file);
+// Names (cases, figures, the suite) become file names through
+// harness/core/paths.h: control characters, names too long for a file name,
+// names that differ only in letter case and cases that share a reference are
+// errors here, with file:line:column.
+Suite parse_suite(const std::string& text, const std::filesystem::path& file, const LoadOptions& options = {});
 
 // Glob selection of cases by name (`*` and `?`); an empty pattern keeps all.
 // Several patterns may be given comma-separated.
