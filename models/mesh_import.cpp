@@ -3,20 +3,104 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
-#include <fstream>
+#include <cstring>
+#include <map>
+#include <memory>
 
 #include "harness/core/error.h"
+#include "harness/core/files.h"
 
 namespace gooch::models {
 
+namespace {
+
+// A file's bytes, as assimp reads them.
+class BytesStream : public Assimp::IOStream {
+ public:
+  explicit BytesStream(std::shared_ptr<const std::string> bytes) : bytes_(std::move(bytes)) {}
+  size_t Read(void* buffer, size_t size, size_t count) override {
+    if (size == 0 || pos_ >= bytes_->size()) return 0;
+    const size_t n = std::min(count, (bytes_->size() - pos_) / size);
+    std::memcpy(buffer, bytes_->data() + pos_, n * size);
+    pos_ += n * size;
+    return n;
+  }
+  size_t Write(const void*, size_t, size_t) override { return 0; }
+  aiReturn Seek(size_t offset, aiOrigin origin) override {
+    const size_t base = origin == aiOrigin_SET ? 0 : origin == aiOrigin_CUR ? pos_ : bytes_->size();
+    if (origin == aiOrigin_END ? offset > bytes_->size() : base + offset > bytes_->size()) return AI_FAILURE;
+    pos_ = origin == aiOrigin_END ? bytes_->size() - offset : base + offset;
+    return AI_SUCCESS;
+  }
+  size_t Tell() const override { return pos_; }
+  size_t FileSize() const override { return bytes_->size(); }
+  void Flush() override {}
+
+ private:
+  std::shared_ptr<const std::string> bytes_;
+  size_t pos_ = 0;
+};
+
+// Every file assimp opens during an import (the mesh, and what it names:
+// an OBJ's .mtl, a glTF's buffers and images) is read whole through
+// read_input_file, so none of them can block (a FIFO), stream forever (a
+// device) or be larger than kMaxMeshFileBytes, in total as well as each;
+// assimp's own file I/O is never used. A file refused here is, for assimp,
+// a file that could not be opened: it reports the main file as unreadable
+// and goes on without a missing material (why() keeps the reason).
+class CheckedIOSystem : public Assimp::IOSystem {
+ public:
+  CheckedIOSystem(std::string main_path, std::shared_ptr<const std::string> main_bytes) {
+    files_[main_path] = std::move(main_bytes);
+    total_ = files_.begin()->second->size();
+  }
+  bool Exists(const char* file) const override {
+    try {
+      return files_.count(file) || input_exists(file);
+    } catch (const Error&) {
+      return false;
+    }
+  }
+  char getOsSeparator() const override { return '/'; }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (!file || !mode || std::strchr(mode, 'w') || std::strchr(mode, 'a') || std::strchr(mode, '+')) return nullptr;
+    auto it = files_.find(file);
+    if (it == files_.end()) {
+      try {
+        auto bytes = std::make_shared<const std::string>(
+            read_input_file(file, kMaxMeshFileBytes - std::min(total_, kMaxMeshFileBytes), "file a mesh refers to"));
+        total_ += bytes->size();
+        it = files_.emplace(file, std::move(bytes)).first;
+      } catch (const Error& e) {
+        if (why_.empty()) why_ = e.what();
+        return nullptr;
+      }
+    }
+    return new BytesStream(it->second);
+  }
+  void Close(Assimp::IOStream* stream) override { delete stream; }
+  const std::string& why() const { return why_; }
+
+ private:
+  std::map<std::string, std::shared_ptr<const std::string>> files_;
+  std::uint64_t total_ = 0;
+  std::string why_;
+};
+
+}  // namespace
+
 Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options, ImportReport* report) {
   const std::string name = file.string();
-  {
-    std::ifstream probe(file, std::ios::binary);
-    if (!probe) throw Error(ExitCode::input, name + ": cannot open the mesh file (missing or unreadable)");
-  }
+  // The whole file first, through the one checked reader (a regular file of
+  // at most kMaxMeshFileBytes: a 2 GB sparse OBJ is refused before a byte of
+  // it is parsed); assimp then reads these bytes, never the path.
+  auto bytes = std::make_shared<const std::string>(read_input_file(file, kMaxMeshFileBytes, "mesh file"));
   Assimp::Importer importer;
+  auto* io = new CheckedIOSystem(name, bytes);
+  importer.SetIOHandler(io);  // the importer owns it
   const std::string extension = file.extension().string();
   if (extension.empty() || !importer.IsExtensionSupported(extension)) {
     std::string known;
@@ -30,8 +114,10 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFile(name, aiProcess_ValidateDataStructure);
   const auto unreadable = [&]() {
-    const std::string reason = importer.GetErrorString();
-    return Error(ExitCode::input, name + ": assimp could not read the file: " + (reason.empty() ? "no scene" : reason));
+    std::string reason = importer.GetErrorString();
+    if (reason.empty()) reason = "no scene";
+    if (!io->why().empty()) reason += " (" + io->why() + ")";
+    return Error(ExitCode::input, name + ": assimp could not read the file: " + reason);
   };
   if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) throw unreadable();
   // Debian's assimp is built with assertions, and its triangulation aborts

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 #include <map>
+#include <new>
 
 #include "harness/cli/commands.h"
 #include "harness/core/error.h"
@@ -84,6 +85,18 @@ int main(int argc, char** argv) {
     } catch (const Error& e) {
       std::fprintf(stderr, "gooch %s: error: %s\n", sub->get_name().c_str(), e.what());
       return int(e.code());
+    } catch (const std::filesystem::filesystem_error& e) {
+      // Paths from the user are resolved through harness/core (files.h,
+      // paths.h), which name them in gooch::Error; a std::filesystem call
+      // that still fails on one (a symbolic link loop, permission denied, a
+      // name too long, a removed working folder) is the user's input, not a
+      // bug: exit 6, naming the path.
+      std::fprintf(stderr, "gooch %s: error: %s: %s\n", sub->get_name().c_str(), e.path1().c_str(),
+                   e.code().message().c_str());
+      return int(ExitCode::input);
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "gooch %s: error: out of memory\n", sub->get_name().c_str());
+      return int(ExitCode::unsupported);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "gooch %s: internal error: %s\n", sub->get_name().c_str(), e.what());
       return int(ExitCode::internal);

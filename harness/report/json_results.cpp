@@ -274,7 +274,8 @@ RunResults results_from_json(const std::string& text, const std::string& source)
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number no double holds (1e999999).
     throw Error(ExitCode::input, source + ": not valid JSON: " + e.what());
   }
   const Reader top(j, "", source);
@@ -306,11 +307,7 @@ void write_results(const std::string& path, const RunResults& results) {
 }
 
 RunResults read_results(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ExitCode::input, path + ": cannot read results: " + (fs::exists(path) ? "unreadable" : "no such file"));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return results_from_json(text.str(), path);
+  return results_from_json(read_input_file(path, kMaxResultsFileBytes, "results file"), path);
 }
 
 RunResults merge_results(const std::vector<RunResults>& shards) {

@@ -3,8 +3,9 @@
 #include <xxhash.h>
 
 #include <cstdio>
-#include <fstream>
 #include <vector>
+
+#include "harness/core/files.h"
 
 #include "harness/render/shader_source.h"
 #include "lighting/models.h"
@@ -76,14 +77,10 @@ CaseInputs case_inputs(const suite::CaseSpec& spec, const models::Mesh& mesh, co
 }
 
 std::string file_hash(const std::filesystem::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return "";
+  if (!input_exists(path)) return "";
+  const std::string bytes = read_input_file(path, kMaxImageFileBytes, "reference image");
   Hasher h;
-  std::vector<char> buf(1 << 16);
-  while (f) {
-    f.read(buf.data(), std::streamsize(buf.size()));
-    h.bytes(buf.data(), size_t(f.gcount()));
-  }
+  h.bytes(bytes.data(), bytes.size());
   return h.hex();
 }
 

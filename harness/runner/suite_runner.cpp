@@ -118,7 +118,7 @@ report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& 
                               const Provenance& provenance, report::CaseResult result) {
   const auto t0 = std::chrono::steady_clock::now();
   std::string before = "new";
-  if (fs::exists(spec.reference)) {
+  if (input_exists(spec.reference)) {
     try {
       const ImageF old = read_image(spec.reference.string());
       const compare::CompareResults m = compare::compare_images(actual, old, spec.tolerance);
@@ -166,7 +166,7 @@ report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& 
 ReferenceSource stored_references() {
   return [](const suite::CaseSpec& spec, ImageF& out, std::string& label) {
     label = spec.reference.string();
-    if (!fs::exists(spec.reference)) return false;
+    if (!input_exists(spec.reference)) return false;
     out = read_image(spec.reference.string());
     return true;
   };
@@ -211,12 +211,13 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   const bool incremental = options.incremental && options.mode == Mode::check;
   const fs::path state_path = options.out_dir / "incremental.json";
   nlohmann::json state = nlohmann::json::object();
-  if (incremental && fs::exists(state_path)) {
+  if (incremental && input_exists(state_path)) {
+    // Not a regular file, or over the cap: an input error naming it (exit 6).
+    const std::string text = read_input_file(state_path, kMaxResultsFileBytes, "incremental state");
     try {
-      std::ifstream in(state_path);
-      state = nlohmann::json::parse(in);
+      state = nlohmann::json::parse(text);
       if (!state.is_object()) state = nlohmann::json::object();
-    } catch (const std::exception&) {
+    } catch (const nlohmann::json::exception&) {
       state = nlohmann::json::object();  // a damaged state only costs a full run
     }
   }

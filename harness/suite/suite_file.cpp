@@ -226,6 +226,22 @@ const models::ProceduralShape& procedural_shape(const Reader& r, const toml::nod
   return *shape;
 }
 
+// An input file a suite names, checked when the suite is read so that a
+// FIFO, a device, a folder or an oversized file is an error with the line
+// that named it: read_input_file's checks, without reading. `required`: a
+// missing file is an error too (a model file; a reference may be missing).
+void check_named_input(const Reader& r, const toml::node* n, const std::string& key, const fs::path& path,
+                       std::uint64_t max_bytes, const char* what, bool required) {
+  bool exists = false;
+  try {
+    exists = input_exists(path);
+    if (exists) (void)check_input_file(path, max_bytes, what);
+  } catch (const Error& e) {
+    r.fail(n, key, e.what());
+  }
+  if (!exists && required) r.fail(n, key, "no such model file: " + path.string());
+}
+
 // Each read_* applies the keys present in one table to the case; the suite's
 // [defaults] are applied first and the case's own table second, so a case
 // overrides defaults key by key and every message points at the line that
@@ -249,13 +265,7 @@ void read_model(Reader& r, CaseSpec& c, const fs::path& dir, const LoadOptions& 
   if (file) {
     const toml::node* at = m.raw().get("file");
     c.model.file = suite_path(m, at, "file", *file, dir, options);
-    bool exists = false;
-    try {
-      exists = input_exists(c.model.file);
-    } catch (const Error& e) {
-      m.fail(at, "file", e.what());
-    }
-    if (!exists) m.fail(at, "file", "no such model file: " + c.model.file.string());
+    check_named_input(m, at, "file", c.model.file, kMaxMeshFileBytes, "mesh file", true);
     m.finish();  // a mesh file takes no tessellation and no shape options
     return;
   }
@@ -459,7 +469,10 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
   }
   read_tolerance(r, "tolerance", c.tolerance);
   read_tolerance(r, "truth_tolerance", c.truth_tolerance);
-  if (auto s = r.string("reference")) c.reference = suite_path(r, t.get("reference"), "reference", *s, dir, options);
+  if (auto s = r.string("reference")) {
+    c.reference = suite_path(r, t.get("reference"), "reference", *s, dir, options);
+    check_named_input(r, t.get("reference"), "reference", c.reference, kMaxImageFileBytes, "reference image", false);
+  }
   r.finish();
 }
 
@@ -515,6 +528,7 @@ CaseSpec read_case(const toml::table* defaults, const toml::table& t, const fs::
     Reader r(t, file, "case '" + c.name + "'");
     r.allow("name");
     (void)suite_path(r, n, "name", c.reference.filename().string(), dir, options);
+    check_named_input(r, n, "name", c.reference, kMaxImageFileBytes, "reference image", false);
   }
   return c;
 }

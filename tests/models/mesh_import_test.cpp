@@ -135,7 +135,7 @@ void expect_input_error(const fs::path& file, const std::string& expected) {
 }
 
 TEST_F(MeshImport, BrokenFilesGiveAClearErrorAndNoCrash) {
-  expect_input_error(dir / "absent.obj", "cannot open");
+  expect_input_error(dir / "absent.obj", "cannot read the mesh file: No such file or directory");
   expect_input_error(write("mesh.xyzzy", "v 0 0 0\n"), "unsupported mesh format");
   const std::string ply = ply_text(fixture());
   expect_input_error(write("truncated.ply", ply.substr(0, ply.size() / 2)), "assimp");

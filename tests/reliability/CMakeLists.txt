@@ -3,8 +3,9 @@
 # names that try to leave their folders, inputs that could hang or exhaust
 # memory, values out of their documented ranges (corpora under corpus/, each
 # file stating the exit code and message it must give).
-gooch_add_test_binary(reliability GL SOURCES full_disk_test.cpp hostile_values_test.cpp hostile_paths_test.cpp
-  LIBS gooch_image_io nlohmann_json::nlohmann_json)
+gooch_add_test_binary(reliability GL
+  SOURCES full_disk_test.cpp hostile_values_test.cpp hostile_paths_test.cpp hostile_reads_test.cpp
+  LIBS gooch_image_io gooch_models nlohmann_json::nlohmann_json)
 target_compile_definitions(reliability_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>"
                                                      GOOCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(reliability_tests gooch)

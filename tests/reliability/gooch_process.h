@@ -34,6 +34,10 @@ inline std::string slurp(const std::filesystem::path& p) {
 struct GoochOptions {
   std::filesystem::path cwd;     // empty: the test's own
   long long max_file_bytes = 0;  // RLIMIT_FSIZE in the child; 0: none
+  // A run that hangs is killed (SIGALRM) and shows as code -1, so that a
+  // hang fails its test instead of stalling the whole test binary.
+  unsigned timeout_seconds = 120;
+  bool as_nobody = false;  // drop root first (uid/gid 65534): root reads every file
 };
 
 inline GoochRun run_gooch(const std::vector<std::string>& args, const GoochOptions& options = {}) {
@@ -48,6 +52,7 @@ inline GoochRun run_gooch(const std::vector<std::string>& args, const GoochOptio
     const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0) _exit(126);
     if (!options.cwd.empty() && chdir(options.cwd.c_str()) != 0) _exit(126);
+    if (options.as_nobody && geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) _exit(126);
     if (options.max_file_bytes > 0) {
       rlimit limit{rlim_t(options.max_file_bytes), rlim_t(options.max_file_bytes)};
       if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(126);
@@ -58,6 +63,7 @@ inline GoochRun run_gooch(const std::vector<std::string>& args, const GoochOptio
     std::vector<std::string> copy = args;
     for (std::string& a : copy) argv.push_back(a.data());
     argv.push_back(nullptr);
+    alarm(options.timeout_seconds);  // kept across execv
     execv(binary.c_str(), argv.data());
     _exit(127);
   }
