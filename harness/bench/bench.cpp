@@ -11,6 +11,7 @@
 
 #include "harness/compare/flip.h"
 #include "harness/compare/image_compare.h"
+#include "harness/compare/line_coverage.h"
 #include "harness/core/error.h"
 #include "harness/gl/gl.h"
 #include "harness/render/gpu_mesh.h"
@@ -170,6 +171,13 @@ struct Errors {
   double rms = 0, max_error = 0, flip_mean = 0;
 };
 
+// A case's edges off: the image its line coverage is recovered against.
+suite::CaseSpec without_lines(const suite::CaseSpec& spec) {
+  suite::CaseSpec s = spec;
+  s.edges.silhouettes = s.edges.boundaries = s.edges.creases = false;
+  return s;
+}
+
 Errors errors_against(const ImageF& actual, const ImageF& truth) {
   const compare::CompareResults r = compare::compare_images(actual, truth, compare::Tolerance{});
   if (r.size_mismatch) throw Error(ExitCode::internal, "bench: truth size differs: " + r.message);
@@ -241,7 +249,22 @@ std::vector<Configuration> sweep_case(const suite::CaseSpec& spec, bool quick) {
       add("lines", on ? "on" : "off", s);
     }
   }
+  if (runner::plan_case(spec).silhouettes) {
+    // ITI's real-time silhouettes against the exact ones; the truth keeps
+    // drawing exact silhouettes, so the error is what a method gets wrong.
+    for (const std::string& name : scene::silhouette_method_names()) {
+      suite::CaseSpec s = base;
+      s.edges.silhouette_method = scene::parse_silhouette_method(name);
+      add("silhouettes", name, s);
+    }
+  }
   return out;
+}
+
+const std::vector<std::string>& knob_names() {
+  static const std::vector<std::string> names{"resolution", "msaa",   "tessellation", "shading",
+                                              "model",      "format", "lines",        "silhouettes"};
+  return names;
 }
 
 Timing summarize_times(std::vector<double> times_ms) {
@@ -282,6 +305,13 @@ std::vector<BenchRow> run_bench(const suite::Suite& suite, runner::GlCaseRendere
   if (cases.empty()) {
     throw Error(ExitCode::usage, "--case '" + options.case_glob + "': no case of suite '" + suite.name + "' matches");
   }
+  for (const std::string& k : options.knobs) {
+    if (std::find(knob_names().begin(), knob_names().end(), k) == knob_names().end()) {
+      std::string valid;
+      for (const std::string& n : knob_names()) valid += (valid.empty() ? "" : ", ") + n;
+      throw Error(ExitCode::usage, "--knobs: unknown knob '" + k + "' (expected " + valid + ")");
+    }
+  }
   renderer.context().make_current();
   FloorRenderer floors;
   std::vector<BenchRow> rows;
@@ -315,9 +345,30 @@ std::vector<BenchRow> run_bench(const suite::Suite& suite, runner::GlCaseRendere
       }
       return it->second;
     };
+    // The truth's line coverage at a size: the truth with its (exact) lines
+    // against the same truth without them, on the same mesh.
+    std::map<std::pair<int, int>, ImageF> truth_coverages;
+    const auto truth_coverage_at = [&](int width, int height) -> const ImageF& {
+      auto it = truth_coverages.find({width, height});
+      if (it == truth_coverages.end()) {
+        suite::CaseSpec t = without_lines(truth_case);
+        t.width = width;
+        t.height = height;
+        const ImageF bare = runner::render_case_truth(t, truth_mesh, nullptr, truth_settings);
+        const float color[3] = {float(c->edges.color.x), float(c->edges.color.y), float(c->edges.color.z)};
+        it = truth_coverages.emplace(std::pair{width, height},
+                                     compare::line_coverage(truth_at(width, height), bare, color))
+                 .first;
+      }
+      return it->second;
+    };
 
     std::map<std::string, BenchRow> measured;  // by configuration_key
     for (const Configuration& config : sweep_case(*c, options.quick)) {
+      if (!options.knobs.empty() &&
+          std::find(options.knobs.begin(), options.knobs.end(), config.knob) == options.knobs.end()) {
+        continue;
+      }
       const suite::CaseSpec& s = config.spec;
       const std::string key = configuration_key(s);
       auto it = measured.find(key);
@@ -330,7 +381,9 @@ std::vector<BenchRow> run_bench(const suite::Suite& suite, runner::GlCaseRendere
         r.tessellation = s.model.procedural.empty() ? 0 : s.model.tessellation;
         r.per_vertex = spec_per_vertex(s);
         r.model = std::string(lighting::model_name(s.lighting));
-        r.lines = runner::plan_case(s).lines();
+        const runner::RenderPlan plan = runner::plan_case(s);
+        r.lines = plan.lines();
+        if (plan.silhouettes) r.silhouettes = scene::to_string(s.edges.silhouette_method);
         ImageF image;
         // Floors first: the constant frame's target is the one the clear frame reuses.
         const std::function<void()> constant = floors.constant_frame(s, renderer.mesh(s.model));
@@ -346,6 +399,17 @@ std::vector<BenchRow> run_bench(const suite::Suite& suite, runner::GlCaseRendere
         r.rms = e.rms;
         r.max_error = e.max_error;
         r.flip_mean = e.flip_mean;
+        if (r.lines) {
+          // Coverage of this configuration's lines (against its own render
+          // without them, not timed) against the truth's exact lines.
+          const float color[3] = {float(s.edges.color.x), float(s.edges.color.y), float(s.edges.color.z)};
+          const ImageF bare = renderer.render(without_lines(s));
+          const compare::CoverageError ce =
+              compare::coverage_error(compare::line_coverage(image, bare, color), truth_coverage_at(s.width, s.height));
+          r.line_coverage_error = ce.error();
+          r.line_missed = ce.missed;
+          r.line_extra = ce.extra;
+        }
         it = measured.emplace(key, r).first;
       }
       BenchRow row = it->second;
@@ -359,6 +423,10 @@ std::vector<BenchRow> run_bench(const suite::Suite& suite, runner::GlCaseRendere
                      row.case_name.c_str(), row.knob.c_str(), row.value.c_str(), row.median_ms, row.min_ms,
                      row.floor_constant_ms, row.floor_constant_min_ms, row.floor_clear_ms, row.shading_cost(), row.rms,
                      row.max_error, row.flip_mean);
+        if (!std::isnan(row.line_coverage_error)) {
+          std::fprintf(options.console, "%-22s %-12s %-22s line coverage error %.4f (missed %.4f, extra %.4f)\n", "",
+                       "", "", row.line_coverage_error, row.line_missed, row.line_extra);
+        }
         std::fflush(options.console);
       }
       rows.push_back(std::move(row));

@@ -4,9 +4,10 @@
 // resolution, MSAA samples, tessellation level (procedural models), per-vertex
 // against per-pixel shading of the SIG98 section 6 two-light approximation,
 // that approximation against the exact cool-to-warm model (SIG98 eq. 3), the
-// colour target's format, and the edge lines (ITI section 3) on or off. There
-// is one line method, the geometry-shader capsule of harness/render/line_pass.h,
-// so "lines" is on or off, not a choice of methods.
+// colour target's format, the edge lines (ITI section 3) on or off, and how
+// silhouettes are found (`silhouettes`: the exact per-view extraction drawn as
+// capsules, harness/render/line_pass.h, against ITI's real-time back-face
+// methods, harness/render/backface_silhouette_pass.h).
 //
 // Each configuration gets
 // - the time of a frame (GlCaseRenderer::render: clear, passes, resolve and
@@ -23,8 +24,15 @@
 //   sphere, whose depth would hide them), so tessellation error shows, and it does not change with MSAA, format or
 //   the two-light knobs, whose error is exactly what they cost. "lines off" is
 //   measured against the truth with lines: the error is what dropping them
-//   loses.
+//   loses. The truth always draws exact silhouettes, so a silhouette method's
+//   error is what it gets wrong;
+// - for configurations with lines, the line coverage error
+//   (compare/line_coverage.h): the coverage of its lines (its image against
+//   its own render without lines) against the truth's (the truth with and
+//   without its exact lines), as missed and extra pixels' worth of line over
+//   the truth's.
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -40,6 +48,7 @@ struct BenchOptions {
   std::string case_glob;                     // comma-separated globs; empty: every case
   int repeat = 7;                            // timed runs a configuration, >= 5
   bool quick = false;                        // tiny resolutions and two values a knob (tests)
+  std::vector<std::string> knobs;            // only these knobs (knob_names()); empty: every knob
   int truth_spp = 16;                        // ground truth samples a pixel (a square)
   std::filesystem::path truth_cache_dir;     // empty: no cache
   std::FILE* console = nullptr;              // one line per configuration, or nothing
@@ -56,6 +65,9 @@ struct Configuration {
 // only get the tessellation knob; two_light and gooch cases get the shading
 // and model knobs; cases with lines get the lines knob.
 std::vector<Configuration> sweep_case(const suite::CaseSpec& spec, bool quick);
+
+// Every knob's name, in sweep order.
+const std::vector<std::string>& knob_names();
 
 // The resolution every knob but resolution is measured at.
 int base_resolution(bool quick);
@@ -90,9 +102,13 @@ struct BenchRow {
   bool per_vertex = false;
   std::string model;
   bool lines = false;
+  std::string silhouettes;  // the silhouette method when silhouettes are drawn, else empty
   double median_ms = 0, min_ms = 0;
   double floor_constant_ms = 0, floor_constant_min_ms = 0, floor_clear_ms = 0;
   double rms = 0, max_error = 0, flip_mean = 0;
+  // Line coverage against the truth's exact lines (missed + extra, over the
+  // truth's line pixels); NaN without lines.
+  double line_coverage_error = NAN, line_missed = NAN, line_extra = NAN;
   // On the case's Pareto front of (median_ms, rms) / (median_ms, flip_mean).
   bool pareto_rms = false, pareto_flip = false;
 };

@@ -31,10 +31,13 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string number(double v) {
+  if (std::isnan(v)) return "";  // not measured (a line coverage without lines)
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", v);
   return buf;
 }
+
+nlohmann::json or_null(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
 
 // RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
 std::string csv_field(const std::string& s) {
@@ -59,6 +62,7 @@ std::vector<std::string> row_fields(const BenchRow& r) {
           r.per_vertex ? "true" : "false",
           r.model,
           r.lines ? "true" : "false",
+          r.silhouettes,
           number(r.median_ms),
           number(r.min_ms),
           number(r.floor_constant_ms),
@@ -68,6 +72,9 @@ std::vector<std::string> row_fields(const BenchRow& r) {
           number(r.rms),
           number(r.max_error),
           number(r.flip_mean),
+          number(r.line_coverage_error),
+          number(r.line_missed),
+          number(r.line_extra),
           r.pareto_rms ? "true" : "false",
           r.pareto_flip ? "true" : "false"};
 }
@@ -117,6 +124,27 @@ std::string front_data(const std::vector<BenchRow>& rows, const std::vector<std:
     }
   }
   return s.str();
+}
+
+// The silhouette methods' rows of each case (knob "silhouettes"), for the
+// line-methods plot: one block a case, one line a method.
+std::string line_methods_data(const std::vector<BenchRow>& rows, const std::vector<std::string>& cases) {
+  std::ostringstream s;
+  s << "# median_ms line_coverage_error flip_mean method (one block a case)\n";
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (i) s << "\n\n";
+    s << "# " << cases[i] << "\n";
+    for (const BenchRow& r : rows) {
+      if (r.case_name != cases[i] || r.knob != "silhouettes") continue;
+      s << number(r.median_ms) << " " << number(r.line_coverage_error) << " " << number(r.flip_mean) << " \""
+        << r.value << "\"\n";
+    }
+  }
+  return s.str();
+}
+
+bool has_line_methods(const std::vector<BenchRow>& rows) {
+  return std::any_of(rows.begin(), rows.end(), [](const BenchRow& r) { return r.knob == "silhouettes"; });
 }
 
 // gnuplot takes its settings as one -e string of single-quoted values.
@@ -212,7 +240,14 @@ std::string index_page(const std::vector<BenchRow>& rows, const std::string& sui
     << url_path(files.csv.filename().string()) << "\">bench.csv</a>, <a href=\""
     << url_path(files.json.filename().string()) << "\">bench.json</a>.</p>\n"
     << "<p><a href=\"" << url_path(files.plot.filename().string()) << "\"><img src=\""
-    << url_path(files.plot.filename().string()) << "\" alt=\"frame time against error\"/></a></p>\n<table>\n<tr>";
+    << url_path(files.plot.filename().string()) << "\" alt=\"frame time against error\"/></a></p>\n";
+  if (!files.line_plot.empty()) {
+    p << "<p>Silhouette methods (knob <code>silhouettes</code>): frame time against the line coverage error (missed "
+         "plus extra line pixels against the truth's exact silhouettes, over the truth's) and mean FLIP.</p>\n"
+      << "<p><a href=\"" << url_path(files.line_plot.filename().string()) << "\"><img src=\""
+      << url_path(files.line_plot.filename().string()) << "\" alt=\"silhouette methods: time against error\"/></a></p>\n";
+  }
+  p << "<table>\n<tr>";
   for (const std::string& c : csv_columns()) p << "<th>" << escape_html(c) << "</th>";
   p << "</tr>\n";
   for (const BenchRow& r : rows) {
@@ -275,8 +310,9 @@ void mark_pareto_fronts(std::vector<BenchRow>& rows) {
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns{
       "case",      "knob",         "value",      "width",      "height", "samples", "format", "tessellation",
-      "per_vertex", "model",       "lines",      "median_ms",  "min_ms", "floor_constant_ms", "floor_constant_min_ms",
-      "floor_clear_ms", "shading_cost", "rms",   "max",        "flip_mean", "pareto_rms", "pareto_flip"};
+      "per_vertex", "model",       "lines",      "silhouettes", "median_ms",  "min_ms", "floor_constant_ms",
+      "floor_constant_min_ms", "floor_clear_ms", "shading_cost", "rms", "max", "flip_mean", "line_coverage_error",
+      "line_missed", "line_extra", "pareto_rms", "pareto_flip"};
   return columns;
 }
 
@@ -311,6 +347,7 @@ nlohmann::json to_json(const std::vector<BenchRow>& rows, const std::string& sui
                          {"per_vertex", r.per_vertex},
                          {"model", r.model},
                          {"lines", r.lines},
+                         {"silhouettes", r.silhouettes},
                          {"median_ms", r.median_ms},
                          {"min_ms", r.min_ms},
                          {"floor_constant_ms", r.floor_constant_ms},
@@ -320,6 +357,9 @@ nlohmann::json to_json(const std::vector<BenchRow>& rows, const std::string& sui
                          {"rms", r.rms},
                          {"max", r.max_error},
                          {"flip_mean", r.flip_mean},
+                         {"line_coverage_error", or_null(r.line_coverage_error)},
+                         {"line_missed", or_null(r.line_missed)},
+                         {"line_extra", or_null(r.line_extra)},
                          {"pareto_rms", r.pareto_rms},
                          {"pareto_flip", r.pareto_flip}});
   }
@@ -336,7 +376,7 @@ OutputFiles write_bench_outputs(const std::vector<BenchRow>& rows, const std::st
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw Error(ExitCode::output, out_dir.string() + ": cannot create: " + ec.message());
-  OutputFiles files{out_dir / "bench.csv", out_dir / "bench.json", out_dir / "bench.png", out_dir / "index.html"};
+  OutputFiles files{out_dir / "bench.csv", out_dir / "bench.json", out_dir / "bench.png", out_dir / "index.html", {}};
   write_text_atomically(files.csv, to_csv(rows));
   write_text_atomically(files.json, to_json(rows, suite_name).dump(2) + "\n");
 
@@ -364,6 +404,32 @@ OutputFiles write_bench_outputs(const std::vector<BenchRow>& rows, const std::st
                                "; title_text=" + gnuplot_string("gooch bench: " + suite_name);
   write_file_atomically(files.plot, run_gnuplot({"gnuplot", "-e", settings, script.string()},
                                                 out_dir / "bench_gnuplot.log"));
+  if (has_line_methods(rows)) {
+    // Only the cases with silhouette rows, so each case keeps one colour.
+    std::vector<std::string> line_cases;
+    for (const std::string& c : cases) {
+      if (std::any_of(rows.begin(), rows.end(),
+                      [&](const BenchRow& r) { return r.case_name == c && r.knob == "silhouettes"; })) {
+        line_cases.push_back(c);
+      }
+    }
+    const fs::path data = out_dir / "bench_line_methods.dat";
+    write_text_atomically(data, line_methods_data(rows, line_cases));
+    const fs::path line_script = script.parent_path() / "plot_bench_lines.gp";
+    if (!fs::exists(line_script)) {
+      throw Error(ExitCode::input, "bench plot: the gnuplot script " + line_script.string() + " does not exist");
+    }
+    std::string line_names;
+    for (const std::string& c : line_cases) line_names += (line_names.empty() ? "" : " ") + c;
+    files.line_plot = out_dir / "bench_line_methods.png";
+    const std::string line_settings = "points=" + gnuplot_string(data.string()) +
+                                      "; output='/dev/stdout'" +
+                                      "; cases=" + gnuplot_string(line_names) +
+                                      "; ncases=" + std::to_string(line_cases.size()) +
+                                      "; title_text=" + gnuplot_string("gooch bench: " + suite_name);
+    write_file_atomically(files.line_plot, run_gnuplot({"gnuplot", "-e", line_settings, line_script.string()},
+                                                       out_dir / "bench_gnuplot_lines.log"));
+  }
   write_text_atomically(files.index, index_page(rows, suite_name, files));
   return files;
 }

@@ -3,7 +3,10 @@
 // (one row a configuration), the plot of time against error with each case's
 // Pareto front (bench.png, drawn by gnuplot from tools/plot_bench.gp and the
 // data files bench_points.dat / bench_front_rms.dat / bench_front_flip.dat),
-// and index.html linking the plot and the tables.
+// and index.html linking the plot and the tables. With rows of the
+// `silhouettes` knob, a second plot of the silhouette methods' time against
+// their line coverage error and FLIP (bench_line_methods.png, from
+// tools/plot_bench_lines.gp and bench_line_methods.dat).
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -34,6 +37,9 @@ nlohmann::json to_json(const std::vector<BenchRow>& rows, const std::string& sui
 
 struct OutputFiles {
   std::filesystem::path csv, json, plot, index;
+  // bench_line_methods.png (tools/plot_bench_lines.gp): written when rows of
+  // the `silhouettes` knob exist, else empty.
+  std::filesystem::path line_plot;
 };
 
 // Writes every file into `out_dir` (created). Throws gooch::Error:

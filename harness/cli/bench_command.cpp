@@ -30,6 +30,10 @@ Run add_bench_command(CLI::App& app) {
   app.add_option("--out", o->out, "folder for bench.csv, bench.json, bench.png and index.html (default out/bench/<suite>)");
   app.add_flag("--quick", o->bench.quick, "tiny resolutions and two values a knob (for tests)");
   add_read_outside_suite_option(app, o->load);
+  app.add_option("--knobs", o->bench.knobs,
+                 "only these knobs (comma-separated): resolution, msaa, tessellation, shading, model, format, lines, "
+                 "silhouettes")
+      ->delimiter(',');
   app.add_option("--truth-spp", o->bench.truth_spp, "ground-truth samples a pixel (a square: 4, 9, 16, 36, ...)")
       ->check(perfect_square())
       ->capture_default_str();
@@ -47,6 +51,7 @@ Run add_bench_command(CLI::App& app) {
     const bench::OutputFiles files = bench::write_bench_outputs(rows, s.name, out);
     std::printf("bench: %zu configurations\n  %s\n  %s\n  %s\n  %s\n", rows.size(), files.csv.string().c_str(),
                 files.json.string().c_str(), files.plot.string().c_str(), files.index.string().c_str());
+    if (!files.line_plot.empty()) std::printf("  %s\n", files.line_plot.string().c_str());
     return 0;
   };
 }

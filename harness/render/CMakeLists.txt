@@ -8,6 +8,7 @@ add_library(gooch_render STATIC
   gpu_mesh.cpp
   surface_pass.cpp
   line_pass.cpp
+  backface_silhouette_pass.cpp
   lighting_binding.cpp
   shade_probe.cpp)
 gooch_target_defaults(gooch_render)

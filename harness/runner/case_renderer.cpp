@@ -20,7 +20,11 @@ std::string RenderPlan::describe() const {
     << scene::to_string(target.depth) << ", " << target.samples << (target.samples == 1 ? " sample" : " samples")
     << (target.samples > 1 ? " (multisample storage + resolve)" : " (no multisample storage, no resolve)") << "\n";
   for (size_t i = 0; i < passes.size(); ++i) s << "  " << i + 1 << ". " << passes[i] << "\n";
-  if (!edge_classification) s << "  (no edge classification: the case draws no lines)\n";
+  if (!line_width_note.empty()) s << "  (" << line_width_note << ")\n";
+  if (!edge_classification) {
+    s << (backface_silhouettes ? "  (no edge classification: no creases, boundaries or extracted silhouettes)\n"
+                               : "  (no edge classification: the case draws no lines)\n");
+  }
   if (!stripe_table) s << "  (no stripe table: not a metal model)\n";
   return s.str();
 }
@@ -36,8 +40,12 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
   p.silhouettes = spec.edges.silhouettes && spec.edges.silhouette_width > 0.0;
   p.boundaries = spec.edges.boundaries && spec.edges.boundary_width > 0.0;
   p.creases = spec.edges.creases && spec.edges.crease_width > 0.0;
-  p.edge_classification = p.lines();
-  p.silhouette_extraction = p.silhouettes;
+  p.silhouette_method = spec.edges.silhouette_method;
+  const bool exact = p.silhouette_method == scene::SilhouetteMethod::exact;
+  p.silhouette_extraction = p.silhouettes && exact;
+  p.backface_silhouettes = p.silhouettes && !exact;
+  p.capsule_lines = p.creases || p.boundaries || p.silhouette_extraction;
+  p.edge_classification = p.capsule_lines;
   p.target = {spec.width, spec.height, spec.color_format, scene::DepthFormat::d24, spec.samples};
   p.passes.push_back("clear to the background colour");
   p.passes.push_back(std::string("surface: ") + p.model + (p.per_vertex ? " per vertex (Gouraud)" : " per pixel") +
@@ -45,12 +53,29 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
                      (p.face_normal_fallback ? ", face-normal fallback"
                                              : ", no normal fallback (normals cannot vanish)"));
   if (p.highlight_pass) p.passes.push_back("highlights: second surface pass, blended");
-  if (p.lines()) {
+  if (p.capsule_lines) {
     std::string l = "lines:";
     if (p.creases) l += " creases";
-    if (p.silhouettes) l += " silhouettes (extracted for this view)";
+    if (p.silhouette_extraction) l += " silhouettes (extracted for this view)";
     if (p.boundaries) l += " boundaries";
     p.passes.push_back(l);
+  }
+  if (p.backface_silhouettes) {
+    char offset[160];
+    const double w = spec.edges.silhouette_width;
+    const float factor = render::BackfaceSilhouettePass::offset_factor(p.silhouette_method, float(w));
+    if (p.silhouette_method == scene::SilhouetteMethod::backface_lines) {
+      std::snprintf(offset, sizeof offset,
+                    "silhouettes: back faces as %g px lines (glPolygonMode GL_LINE, glLineWidth), "
+                    "glPolygonOffset(%g, -1), depth GL_LEQUAL, no extraction",
+                    w, double(factor));
+    } else {
+      std::snprintf(offset, sizeof offset,
+                    "silhouettes: back faces filled, glPolygonOffset(%g, -1) for %g px, depth GL_LEQUAL, "
+                    "no extraction",
+                    double(factor), w);
+    }
+    p.passes.push_back(offset);
   }
   if (p.target.samples > 1) p.passes.push_back("resolve multisample target");
   p.passes.push_back("read back");
@@ -118,7 +143,26 @@ GlCaseRenderer::ModelEntry& GlCaseRenderer::model_entry(const suite::ModelSpec& 
 const models::Mesh& GlCaseRenderer::mesh(const suite::ModelSpec& model) { return model_entry(model).mesh; }
 
 RenderPlan GlCaseRenderer::plan(const suite::CaseSpec& spec) {
-  return plan_case(spec, model_entry(spec.model).normals_can_vanish);
+  RenderPlan p = plan_case(spec, model_entry(spec.model).normals_can_vanish);
+  if (p.backface_silhouettes && p.silhouette_method == scene::SilhouetteMethod::backface_lines) {
+    context_.make_current();
+    const render::LineWidthLimits limits = render::query_line_width_limits();
+    const float requested = float(spec.edges.silhouette_width);
+    const float drawn = render::drawn_line_width(requested, limits, spec.samples);
+    char note[256];
+    if (spec.samples > 1) {
+      std::snprintf(note, sizeof note, "glLineWidth %g: %s %g px (GL_SMOOTH_LINE_WIDTH_RANGE %g..%g, multisampled lines)",
+                    double(requested), drawn == requested ? "drawn at" : "CLAMPED to", double(drawn),
+                    double(limits.smooth_min), double(limits.smooth_max));
+    } else {
+      std::snprintf(note, sizeof note, "glLineWidth %g: %s %g px (GL_ALIASED_LINE_WIDTH_RANGE %g..%g; aliased lines "
+                    "round to whole pixels)",
+                    double(requested), drawn == requested ? "drawn at" : "ROUNDED/CLAMPED to", double(drawn),
+                    double(limits.aliased_min), double(limits.aliased_max));
+    }
+    p.line_width_note = note;
+  }
+  return p;
 }
 
 const models::EdgeClassification& GlCaseRenderer::edges(const suite::ModelSpec& model, double crease_angle_degrees) {
@@ -203,8 +247,9 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   render::draw_model(prog, *entry.gpu, frame, spec.lighting);
   if (plan.stripe_table) ++counts_.stripe_tables_bound;
 
-  if (plan.lines()) {
-    const models::EdgeSegments segments = case_lines(spec, edges(spec.model, spec.edges.crease_angle_degrees), view);
+  if (plan.capsule_lines) {
+    models::EdgeSegments segments = case_lines(spec, edges(spec.model, spec.edges.crease_angle_degrees), view);
+    if (!plan.silhouette_extraction) segments.silhouettes.clear();  // the back-face pass draws them
     if (!lines_) lines_ = std::make_unique<render::LinePass>();
     render::LineStyle style;
     style.silhouette_width = float(spec.edges.silhouette_width);
@@ -213,6 +258,18 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
     style.color = glm::vec3(spec.edges.color);
     lines_->draw(segments, view.camera, view.model, plan.target, style);
     ++counts_.line_passes_drawn;
+  }
+  if (plan.backface_silhouettes) {
+    // After the line pass: it copies the surface depth, which this pass
+    // leaves alone (no depth writes), and with one line colour the order
+    // does not change the image.
+    if (!backfaces_) backfaces_ = std::make_unique<render::BackfaceSilhouettePass>();
+    render::BackfaceStyle style;
+    style.method = plan.silhouette_method;
+    style.width = float(spec.edges.silhouette_width);
+    style.color = glm::vec3(spec.edges.color);
+    backfaces_->draw(*entry.gpu, frame, plan.target, style);
+    ++counts_.backface_passes_drawn;
   }
   ImageF image = t.read_float();
   check_errors(("rendering case " + spec.name).c_str());

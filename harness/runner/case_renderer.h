@@ -13,6 +13,7 @@
 #include "harness/gl/context.h"
 #include "harness/image/image.h"
 #include "harness/scene/camera.h"
+#include "harness/render/backface_silhouette_pass.h"
 #include "harness/render/gpu_mesh.h"
 #include "harness/render/line_pass.h"
 #include "harness/render/program.h"
@@ -32,8 +33,14 @@ struct RenderPlan {
   bool highlight_pass = false;  // second, blended surface pass (two_light)
   bool stripe_table = false;    // metal's stripe uniforms
   bool silhouettes = false, boundaries = false, creases = false;  // line classes drawn
-  bool edge_classification = false;  // adjacency needed (any line class)
-  bool silhouette_extraction = false;  // per-view silhouette search
+  scene::SilhouetteMethod silhouette_method = scene::SilhouetteMethod::exact;  // edges.method
+  bool edge_classification = false;  // adjacency needed (creases, boundaries, exact silhouettes)
+  bool silhouette_extraction = false;  // per-view silhouette search (exact silhouettes)
+  bool capsule_lines = false;          // the line pass (line_pass.h) draws some class
+  bool backface_silhouettes = false;   // the back-face pass (backface_silhouette_pass.h) draws the silhouettes
+  // With the context known (GlCaseRenderer::plan): the width GL draws
+  // backface_lines at, and whether GL clamped or rounded the requested width.
+  std::string line_width_note;
   scene::TargetSpec target;    // samples 1 means no multisample storage and no resolve
   std::vector<std::string> passes;  // in order, for --explain
 
@@ -83,7 +90,7 @@ class GlCaseRenderer {
   // Object counts, for tests of the plan and the caches.
   struct Counts {
     int meshes_loaded = 0, meshes_uploaded = 0, edge_classifications = 0, programs_built = 0, targets_made = 0;
-    int multisample_targets_made = 0, line_passes_drawn = 0, stripe_tables_bound = 0;
+    int multisample_targets_made = 0, line_passes_drawn = 0, stripe_tables_bound = 0, backface_passes_drawn = 0;
   };
   const Counts& counts() const { return counts_; }
   gl::Context& context() { return context_; }
@@ -104,6 +111,7 @@ class GlCaseRenderer {
   std::map<std::string, render::Program> programs_;
   std::unique_ptr<render::RenderTarget> target_;
   std::unique_ptr<render::LinePass> lines_;
+  std::unique_ptr<render::BackfaceSilhouettePass> backfaces_;
   Counts counts_;
   // Guards models_ and the edge caches: the ground truth of a case reads
   // them from the worker thread while the next case renders.

@@ -11,6 +11,7 @@
 
 #include "harness/compare/image_compare.h"
 #include "harness/scene/camera.h"
+#include "harness/scene/silhouette_method.h"
 #include "harness/scene/target_spec.h"
 #include "lighting/models.h"
 #include "models/procedural.h"
@@ -43,6 +44,9 @@ struct EdgeSpec {
   double silhouette_width = 3.0, boundary_width = 3.0, crease_width = 1.5;  // pixels
   double crease_angle_degrees = 40.0;
   glm::dvec3 color{0.0};
+  // How silhouettes are found and drawn (harness/scene/silhouette_method.h);
+  // the ground truth draws exact silhouettes whatever this says.
+  scene::SilhouetteMethod silhouette_method = scene::SilhouetteMethod::exact;
   bool any() const { return silhouettes || boundaries || creases; }
 };
 

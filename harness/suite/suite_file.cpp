@@ -381,6 +381,9 @@ void read_edges(Reader& r, CaseSpec& c) {
   if (auto v = e.number("crease_width", 0.0, 64.0)) c.edges.crease_width = *v;
   if (auto v = e.number("crease_angle", 0.0, 180.0)) c.edges.crease_angle_degrees = *v;
   if (auto v = e.numbers("color", 3, 0.0, 1.0)) c.edges.color = vec3_of(*v);
+  if (auto m = e.string("method", scene::silhouette_method_names())) {
+    c.edges.silhouette_method = scene::parse_silhouette_method(*m);
+  }
   e.finish();
 }
 
@@ -597,7 +600,11 @@ std::map<std::string, std::string> CaseSpec::describe() const {
   d["edges"] = std::string(edges.silhouettes ? "silhouettes " : "") + (edges.boundaries ? "boundaries " : "") +
                (edges.creases ? "creases " : "") + "widths " + Reader::fmt(edges.silhouette_width) + "/" +
                Reader::fmt(edges.boundary_width) + "/" + Reader::fmt(edges.crease_width) + " crease angle " +
-               Reader::fmt(edges.crease_angle_degrees) + " colour " + v3(edges.color);
+               Reader::fmt(edges.crease_angle_degrees) + " colour " + v3(edges.color) +
+               // Only when not the default, so that the cases of before keep their hashes.
+               (edges.silhouette_method == scene::SilhouetteMethod::exact
+                    ? ""
+                    : std::string(" silhouettes by ") + scene::to_string(edges.silhouette_method));
   d["resolution"] = std::to_string(width) + "x" + std::to_string(height);
   d["samples"] = std::to_string(samples);
   d["color_format"] = scene::to_string(color_format);

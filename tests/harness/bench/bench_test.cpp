@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -103,7 +104,8 @@ TEST(BenchSweep, KnobsFollowTheCase) {
   // gooch with lines on a procedural sphere: every knob.
   const auto gooch = sweep_case(*s.find("sphere-gooch"), true);
   EXPECT_EQ(knobs_of(gooch),
-            (std::set<std::string>{"resolution", "msaa", "tessellation", "shading", "model", "format", "lines"}));
+            (std::set<std::string>{"resolution", "msaa", "tessellation", "shading", "model", "format", "lines",
+                                   "silhouettes"}));
   for (const Configuration& c : gooch) {
     if (c.knob != "resolution") {
       EXPECT_EQ(c.spec.width, base_resolution(true)) << c.knob << "=" << c.value;
@@ -115,7 +117,17 @@ TEST(BenchSweep, KnobsFollowTheCase) {
     if (c.knob == "lines" && c.value == "off") {
       EXPECT_FALSE(c.spec.edges.any());
     }
+    if (c.knob == "silhouettes") {
+      EXPECT_EQ(scene::to_string(c.spec.edges.silhouette_method), c.value);
+      EXPECT_TRUE(c.spec.edges.silhouettes);
+    }
   }
+  // Every silhouette method, once each.
+  std::vector<std::string> methods;
+  for (const Configuration& c : gooch) {
+    if (c.knob == "silhouettes") methods.push_back(c.value);
+  }
+  EXPECT_EQ(methods, scene::silhouette_method_names());
   // Phong without lines: no two-light knobs, no lines knob.
   EXPECT_EQ(knobs_of(sweep_case(*s.find("sphere-phong"), true)),
             (std::set<std::string>{"resolution", "msaa", "tessellation", "format"}));
@@ -238,7 +250,49 @@ TEST_F(GlBench, TinyRunWritesWellFormedTablesAndPlot) {
   png.read(sig, 8);
   EXPECT_EQ(std::string(sig, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   EXPECT_TRUE(fs::exists(files.index));
+
+  // The silhouette methods: each row with lines has a line coverage error
+  // against the truth's exact lines, and the offset method, whose line lies
+  // inside the outline only, misses at least half of it by construction
+  // while the exact method is near the truth.
+  std::map<std::string, double> coverage_error, missed;
+  for (const BenchRow& r : rows) {
+    EXPECT_EQ(std::isnan(r.line_coverage_error), !r.lines) << r.knob << "=" << r.value;
+    if (r.knob == "silhouettes") coverage_error[r.value] = r.line_coverage_error, missed[r.value] = r.line_missed;
+  }
+  ASSERT_EQ(coverage_error.size(), 3u);
+  EXPECT_LT(coverage_error.at("exact"), coverage_error.at("backface_offset"));
+  EXPECT_GE(missed.at("backface_offset"), 0.45);
+  std::ifstream line_png(files.line_plot, std::ios::binary);
+  char line_sig[8] = {};
+  line_png.read(line_sig, 8);
+  EXPECT_EQ(std::string(line_sig, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   fs::remove_all(out);
+}
+
+TEST_F(GlBench, KnobsSelectTheSweep) {
+  const suite::Suite s = paper_suite();
+  runner::GlCaseRenderer renderer(*context);
+  BenchOptions o;
+  o.case_glob = "part-lines-exact";
+  o.quick = true;
+  o.repeat = 5;
+  o.truth_spp = 4;
+  o.knobs = {"silhouettes"};
+  const std::vector<BenchRow> rows = run_bench(s, renderer, o);
+  ASSERT_EQ(rows.size(), 3u);
+  for (const BenchRow& r : rows) {
+    EXPECT_EQ(r.knob, "silhouettes");
+    EXPECT_EQ(r.silhouettes, r.value);
+  }
+  o.knobs = {"colour"};
+  try {
+    run_bench(s, renderer, o);
+    FAIL() << "an unknown knob must be a usage error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::usage);
+    EXPECT_NE(std::string(e.what()).find("unknown knob 'colour'"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

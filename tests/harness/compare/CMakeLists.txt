@@ -4,4 +4,5 @@ gooch_add_test_binary(compare NO_GL NO_OIIO
   SOURCES
     image_compare_test.cpp
     flip_test.cpp
+    line_coverage_test.cpp
   LIBS gooch_compare)

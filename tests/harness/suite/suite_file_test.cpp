@@ -203,6 +203,25 @@ TEST(SuiteFile, AFigureMayMeasureLightness) {
   EXPECT_NE(e.find("measure: expected one of lightness, got \"hue\""), std::string::npos) << e;
 }
 
+TEST(SuiteFile, EdgesMethodChoosesHowSilhouettesAreFound) {
+  const auto edges_of = [](const std::string& edges) {
+    return parse_suite("[[case]]\nname = \"c\"\nmodel = \"sphere\"\nlighting = { model = \"lambert\" }\nedges = " + edges +
+                           "\n",
+                       "/tmp/x/suite.toml")
+        .cases.at(0);
+  };
+  EXPECT_EQ(edges_of("true").edges.silhouette_method, scene::SilhouetteMethod::exact);  // the default
+  const CaseSpec lines = edges_of("{ silhouettes = true, method = \"backface_lines\" }");
+  EXPECT_EQ(lines.edges.silhouette_method, scene::SilhouetteMethod::backface_lines);
+  EXPECT_NE(lines.describe().at("edges").find("silhouettes by backface_lines"), std::string::npos);
+  // The default adds nothing to the description, so cases of before keep their hashes.
+  EXPECT_EQ(edges_of("true").describe().at("edges").find("silhouettes by"), std::string::npos);
+  EXPECT_EQ(edges_of("{ method = \"backface_offset\" }").edges.silhouette_method, scene::SilhouetteMethod::backface_offset);
+  const std::string e = error_of(std::string(kCase) + "edges = { method = \"stencil\" }\n");
+  EXPECT_NE(e.find(":5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("method: expected one of exact, backface_lines, backface_offset, got \"stencil\""), std::string::npos) << e;
+}
+
 TEST(SuiteFile, MissingModelOrLightingOrDuplicateNames) {
   EXPECT_NE(error_of("[[case]]\nname = \"c\"\nlighting = { model = \"lambert\" }\n").find("model: missing"), std::string::npos);
   EXPECT_NE(error_of("[[case]]\nname = \"c\"\nmodel = \"sphere\"\n").find("lighting: missing"), std::string::npos);
