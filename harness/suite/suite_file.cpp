@@ -230,6 +230,9 @@ const models::ProceduralShape& procedural_shape(const Reader& r, const toml::nod
 // FIFO, a device, a folder or an oversized file is an error with the line
 // that named it: read_input_file's checks, without reading. `required`: a
 // missing file is an error too (a model file; a reference may be missing).
+// The file can still be replaced before it is read; the read goes through
+// read_input_file, which checks the opened file again, so what remains is
+// only a later error instead of this early one.
 void check_named_input(const Reader& r, const toml::node* n, const std::string& key, const fs::path& path,
                        std::uint64_t max_bytes, const char* what, bool required) {
   bool exists = false;

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -73,6 +74,40 @@ inline GoochRun run_gooch(const std::vector<std::string>& args, const GoochOptio
   fs::remove(out);
   fs::remove(err);
   return r;
+}
+
+// What a corpus file (tests/reliability/corpus/*/) must give, from its
+// leading comment lines:
+//   # expect-exit: 6
+//   # expect-message: suite.toml:7:39: case 'c': lighting: kd: ...
+// (several expect-message lines may be given; each must appear in stderr).
+struct CorpusExpectation {
+  int exit_code = -1;
+  std::vector<std::string> messages;
+};
+
+inline CorpusExpectation corpus_expectation(const std::filesystem::path& file) {
+  CorpusExpectation e;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line) && line.rfind("#", 0) == 0;) {
+    const auto value = [&](const std::string& key) -> std::string {
+      return line.rfind(key, 0) == 0 ? line.substr(key.size()) : std::string();
+    };
+    if (const std::string v = value("# expect-exit: "); !v.empty()) e.exit_code = std::stoi(v);
+    if (const std::string v = value("# expect-message: "); !v.empty()) e.messages.push_back(v);
+  }
+  return e;
+}
+
+// The files of tests/reliability/corpus/<name>/, sorted.
+inline std::vector<std::filesystem::path> corpus_files(const std::string& name) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(GOOCH_SOURCE_DIR) / "tests" /
+                                                               "reliability" / "corpus" / name)) {
+    files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 // Every regular file under `dir` (relative path -> bytes).

@@ -245,6 +245,39 @@ TEST_F(GlHostilePaths, AMeshOutsideTheSuiteIsReadOnlyWhenAllowed) {
   EXPECT_TRUE(fs::exists(out / "tri.png"));
 }
 
+// corpus/suite_paths/: names and paths the path policy refuses when the
+// suite is read, each file stating its exit code and message. Each is run
+// as the suite.toml of a scratch folder by bless (the command that writes
+// into the suite's folder) and render: nothing may be written anywhere.
+TEST_F(HostilePaths, EveryCorpusSuiteIsRefusedWhenReadAndNothingIsWritten) {
+  const std::vector<fs::path> files = testing::corpus_files("suite_paths");
+  ASSERT_GE(files.size(), 14u);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const testing::CorpusExpectation want = testing::corpus_expectation(file);
+    ASSERT_NE(want.exit_code, -1) << "no '# expect-exit:' line";
+    ASSERT_FALSE(want.messages.empty()) << "no '# expect-message:' line";
+    fs::remove_all(work);
+    fs::create_directories(work / "nested" / "suite");
+    fs::copy_file(file, work / "nested" / "suite" / "suite.toml");
+    const auto before = snapshot(work);
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"bless", (work / "nested" / "suite").string(), "--all"},
+          std::vector<std::string>{"render", (work / "nested" / "suite").string(), "--out",
+                                   (work / "render").string()}}) {
+      const testing::GoochRun r = gooch(args);
+      EXPECT_EQ(r.code, want.exit_code) << args[0] << ": " << r.err;
+      for (const std::string& m : want.messages) {
+        EXPECT_NE(r.err.find(m), std::string::npos) << args[0] << " should say\n  " << m << "\nbut said\n  " << r.err;
+      }
+    }
+    EXPECT_TRUE(snapshot(work) == before) << "a refused suite wrote a file";
+    EXPECT_FALSE(fs::exists(work / "render"));
+    EXPECT_FALSE(fs::exists(work / "out"));
+    EXPECT_FALSE(fs::exists(work / "x.png"));
+  }
+}
+
 // Before: `render SUITE --out SUITE` overwrote the suite's references.
 TEST_F(HostilePaths, NoCommandButBlessWritesIntoTheSuiteFolder) {
   write_suite(a_case("\"a\"") + "[[figure]]\nname = \"f\"\nrows = [[\"a\"]]\n");

@@ -3,7 +3,7 @@
 // the exit code and the message (file:line:column, key, range) its header
 // states, before anything renders or any output folder exists.
 //
-// A corpus file starts with comment lines:
+// A corpus file starts with comment lines (testing::corpus_expectation):
 //   # expect-exit: 6
 //   # expect-message: name.toml:7:39: case 'c': lighting: kd: each element must be in [0, 1], got 1.5
 // (several expect-message lines may be given; each must appear in stderr).
@@ -23,40 +23,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Expectation {
-  int exit_code = -1;
-  std::vector<std::string> messages;
-};
-
-Expectation expectation_of(const fs::path& file) {
-  Expectation e;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line) && line.rfind("#", 0) == 0;) {
-    const auto value = [&](const std::string& key) -> std::string {
-      return line.rfind(key, 0) == 0 ? line.substr(key.size()) : std::string();
-    };
-    if (const std::string v = value("# expect-exit: "); !v.empty()) e.exit_code = std::stoi(v);
-    if (const std::string v = value("# expect-message: "); !v.empty()) e.messages.push_back(v);
-  }
-  return e;
-}
-
-std::vector<fs::path> corpus(const std::string& name) {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(fs::path(GOOCH_SOURCE_DIR) / "tests" / "reliability" / "corpus" / name)) {
-    files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 TEST(HostileValues, EveryCorpusSuiteIsRefusedWhenReadWithItsPositionAndRange) {
-  const std::vector<fs::path> files = corpus("suite_values");
+  const std::vector<fs::path> files = testing::corpus_files("suite_values");
   ASSERT_GE(files.size(), 10u);
   const fs::path scratch = fs::temp_directory_path() / ("gooch-hostile-values-" + std::to_string(getpid()));
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.filename().string());
-    const Expectation want = expectation_of(file);
+    const testing::CorpusExpectation want = testing::corpus_expectation(file);
     ASSERT_NE(want.exit_code, -1) << "no '# expect-exit:' line";
     ASSERT_FALSE(want.messages.empty()) << "no '# expect-message:' line";
     for (const char* command : {"check", "render", "truth"}) {
