@@ -3,7 +3,7 @@
 #include <pugixml.hpp>
 #include <sstream>
 
-#include "harness/core/error.h"
+#include "harness/core/files.h"
 
 namespace gooch::report {
 namespace {
@@ -86,12 +86,8 @@ std::string junit_xml(const RunResults& results) {
   return out.str();
 }
 
-void write_junit(const std::string& path, const RunResults& results) {
-  pugi::xml_document doc;
-  fill(doc, results);
-  if (!doc.save_file(path.c_str(), "  ", pugi::format_default, pugi::encoding_utf8)) {
-    throw Error(ExitCode::output, path + ": cannot write JUnit XML");
-  }
-}
+// Through the one atomic writer (harness/core/files.h), not pugixml's
+// save_file, which writes the target in place.
+void write_junit(const std::string& path, const RunResults& results) { write_text_atomically(path, junit_xml(results)); }
 
 }  // namespace gooch::report
