@@ -35,6 +35,13 @@ class Fd {
     if (fd_ >= 0) ::close(fd_);
   }
   Fd(Fd&& other) noexcept : fd_(other.release()) {}
+  Fd& operator=(Fd&& other) noexcept {
+    if (this != &other) {
+      if (fd_ >= 0) ::close(fd_);
+      fd_ = other.release();
+    }
+    return *this;
+  }
   Fd(const Fd&) = delete;
   Fd& operator=(const Fd&) = delete;
   int get() const { return fd_; }
@@ -198,7 +205,7 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   sweep_once(dir);
   if (already_holds(path, bytes)) return;
-  const fs::path tmp = temporary_for(dir / path.filename());
+  fs::path tmp = temporary_for(dir / path.filename());
   // Every failure before the rename: the temporary goes, the target stays.
   const auto fail = [&](const char* step, int err) {
     ::unlink(tmp.c_str());
@@ -206,6 +213,12 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
                                       tmp.string() + ")");
   };
   Fd fd(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666));
+  // The name is taken only by a process with the same pid in another PID
+  // namespace (a container sharing the folder): take the next number.
+  for (int tries = 0; fd.get() < 0 && errno == EEXIST && tries < 64; ++tries) {
+    tmp = temporary_for(dir / path.filename());
+    fd = Fd(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666));
+  }
   if (fd.get() < 0) {
     const int err = errno;
     // Nothing was created (O_EXCL): report without removing anything.
