@@ -180,12 +180,13 @@ namespace {
 // the sizes agree). A check run again into the same folder copies every
 // reference unchanged: skipping those saves two fsyncs a file (3 ms each on
 // this project's machines).
+// A symbolic link never counts: the rename replaces the link itself.
 bool already_holds(const fs::path& path, std::string_view bytes) {
   struct stat st;
-  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || std::uint64_t(st.st_size) != bytes.size()) {
+  if (::lstat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || std::uint64_t(st.st_size) != bytes.size()) {
     return false;
   }
-  Fd fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC));
+  Fd fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOFOLLOW | O_NOCTTY | O_CLOEXEC));
   if (fd.get() < 0 || ::fstat(fd.get(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
   char buf[1 << 16];
   std::size_t at = 0;

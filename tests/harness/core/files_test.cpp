@@ -92,6 +92,23 @@ TEST_F(Files, IdenticalBytesAreNotRewrittenButEqualSizedOnesAre) {
   EXPECT_EQ(slurp(target), "abd");
 }
 
+// A link planted where an output goes is replaced, never written through:
+// the file it points to stays as it was, whatever the bytes.
+TEST_F(Files, ASymbolicLinkAtTheTargetIsReplacedNotFollowed) {
+  fs::create_directories(dir / "outside");
+  put(dir / "outside" / "victim.png", "same");
+  put(dir / "outside" / "other.png", "keep me");
+  fs::create_symlink(dir / "outside" / "victim.png", dir / "a.png");
+  fs::create_symlink(dir / "outside" / "other.png", dir / "b.png");
+  write_text_atomically(dir / "a.png", "same");  // identical bytes: still not "already there"
+  write_text_atomically(dir / "b.png", "new");
+  EXPECT_FALSE(fs::is_symlink(dir / "a.png"));
+  EXPECT_FALSE(fs::is_symlink(dir / "b.png"));
+  EXPECT_EQ(slurp(dir / "b.png"), "new");
+  EXPECT_EQ(slurp(dir / "outside" / "victim.png"), "same");
+  EXPECT_EQ(slurp(dir / "outside" / "other.png"), "keep me");
+}
+
 TEST_F(Files, BinaryBytesArriveWhole) {
   std::string bytes(200000, '\0');
   for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = char(i * 7919 % 251);
