@@ -3,21 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
 
 #include "harness/core/error.h"
+#include "harness/core/portable_random.h"
 #include "lighting/gooch.h"
 #include "lighting/highlight.h"
 
 namespace gooch::lighting {
 
 namespace {
-
-// [0,1) from one raw 32-bit mt19937 output: exact in double and the same on
-// every standard library (see the file comment of metal.h).
-double unit_random(std::mt19937& engine) { return double(engine()) / 4294967296.0; }
 
 // s in [0, n): the periodic wrap the GLSL twin does with floor().
 double wrap(double s, int n) { return s - double(n) * std::floor(s / double(n)); }
@@ -104,18 +102,18 @@ double metal_intensity(const MetalParams& p, const std::vector<double>& table, c
 }
 
 Color metal(const MetalParams& p, const Vec3& n, const Vec3& l, const Vec3& v) {
-  // The table depends on a few fields only; drawing it per call would cost
-  // an mt19937 seeding per pixel, so each thread keeps the last one.
+  // Drawing the table per call would cost an mt19937 seeding per pixel, so
+  // each thread keeps the last one, keyed by every field of the parameters
+  // (MetalParams' defaulted ==): a field added to the struct cannot be
+  // missing from the key. Within a render the parameters do not change.
   struct Cached {
-    int variant = -1, count = 0, seed = 0;
-    double lo = 0, hi = 0, bias = 0, scale = 0;
+    std::optional<MetalParams> params;
     std::vector<double> table;
   };
   thread_local Cached cache;
-  if (cache.table.empty() || cache.variant != p.variant || cache.count != p.stripe_count || cache.seed != p.seed ||
-      cache.lo != p.stripe_min || cache.hi != p.stripe_max || cache.bias != p.iti_bias || cache.scale != p.iti_scale) {
-    cache = {p.variant, p.stripe_count, p.seed, p.stripe_min, p.stripe_max, p.iti_bias, p.iti_scale,
-             metal_stripe_table(p)};
+  if (!cache.params || !(*cache.params == p)) {
+    cache.table = metal_stripe_table(p);
+    cache.params = p;
   }
   const double intensity = metal_intensity(p, cache.table, n, l);
   const Color base = intensity * p.kd;

@@ -30,7 +30,8 @@
 // highlight of lighting/highlight.h with strength ks*h.
 //
 // The stripe table is drawn once on the CPU (metal_stripe_table) from raw
-// std::mt19937 outputs (the engine's sequence is fixed by the C++ standard;
+// std::mt19937 outputs through unit_random (harness/core/portable_random.h:
+// the engine's sequence is fixed by the C++ standard;
 // std::uniform_real_distribution is not portable across standard libraries),
 // and sent to GLSL as the uniform float array metal_stripes[].
 
@@ -105,6 +106,10 @@ struct MetalParams {
   // fields break it (empty when they agree).
   static constexpr const char* cross_field_rule = "stripe_min <= stripe_max; axis zero (meaning y) or at least 1e-3 long";
   std::string cross_field_error() const;
+
+  // Every field (the CPU twin's cache of the stripe table keys on the whole
+  // struct, so no field can be left out of the key).
+  bool operator==(const MetalParams&) const = default;
 };
 
 // The stripe_count table entries in [0,1], before the white stripe.

@@ -35,6 +35,16 @@ struct Mesh {
 
   std::size_t triangle_count() const { return indices.size() / 3; }
   Bounds bounds() const;
+  // Every field, once (the incremental check and the truth cache hash a mesh
+  // through it: harness/core/fields.h).
+  template <typename F>
+  void visit(F&& f) const {
+    f("name", name);
+    f("positions", positions);
+    f("normals", normals);
+    f("indices", indices);
+    f("source_transform", source_transform);
+  }
 };
 
 // Throws gooch::Error(ExitCode::input) naming mesh.name and the offending

@@ -74,12 +74,9 @@ Run add_figures_command(CLI::App& app) {
       if (!f.measure.empty()) label += "; " + measured[c.name];
       return label;
     };
-    std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"/><title>" +
-                       report::escape_html(s.name) + " figures</title><style>body{font-family:sans-serif;max-width:"
-                       "1400px;margin:2em auto;color:#222}img{max-width:100%;border:1px solid #ccc}"
-                       "table{border-collapse:collapse;font-size:80%}td{border:1px solid #ddd;padding:2px 6px}"
-                       "details{margin:0.5em 0 2em}</style></head><body>\n<h1>" +
-                       report::escape_html(s.description.empty() ? s.name : s.description) + "</h1>\n<p>Renderer: " +
+    // The page's style is the report's (report::html_page, harness/report/report.css).
+    std::string html = "<h1>" + report::escape_html(s.description.empty() ? s.name : s.description) +
+                       "</h1>\n<p class=\"run\">Renderer: " +
                        report::escape_html(ctx->info().gl_renderer + ", " + ctx->info().gl_version) + "</p>\n";
     for (const suite::FigureSpec& f : s.figures) {
       std::vector<std::vector<runner::SheetCell>> rows;
@@ -105,7 +102,8 @@ Run add_figures_command(CLI::App& app) {
         }
         html += "</ul>\n";
       }
-      html += "<img src=\"" + report::escape_html(file) + "\" alt=\"" + report::escape_html(f.title) +
+      html += "<img class=\"sheet\" src=\"" + report::escape_html(report::url_path(file)) + "\" alt=\"" +
+              report::escape_html(f.title) +
               "\"/>\n<details><summary>Parameters of each case</summary>\n";
       for (const auto& row : f.rows) {
         for (const std::string& name : row) {
@@ -119,8 +117,7 @@ Run add_figures_command(CLI::App& app) {
       }
       html += "</details>\n";
     }
-    html += "</body></html>\n";
-    write_text_atomically(out / "index.html", html);
+    write_text_atomically(out / "index.html", report::html_page(s.name + " figures", html));
     std::printf("figures: %s (%zu sheets, %zu cases)\n", (out / "index.html").string().c_str(), s.figures.size(),
                 images.size());
     return 0;

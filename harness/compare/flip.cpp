@@ -12,7 +12,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "harness/compare/parallel_rows.h"
+#include "harness/core/parallel_for.h"
 
 namespace gooch::compare {
 namespace {
@@ -123,7 +123,7 @@ struct Kernel {
 // outwards): out(x,y) = sum_j k_j in(clamp(x + j - r), y).
 void convolve_rows(const Plane& in, const Kernel& k, Plane& out) {
   const int w = in.width;
-  parallel_rows(in.height, in.values.size() * k.taps.size(), [&](int, int y0, int y1) {
+  parallel_bands(in.height, worker_count(in.values.size() * k.taps.size()), [&](int, int y0, int y1) {
     std::vector<float> padded(std::size_t(w + 2 * k.radius));
     for (int y = y0; y < y1; ++y) {
       const float* src = in.row(y);
@@ -199,7 +199,8 @@ void apply_csf(Plane& plane, const CsfFilter& f, Scratch& scratch) {
   // (the CSFs have one or two terms).
   convolve_rows(plane, f.terms[0].first, scratch.rows);
   if (f.terms.size() > 1) convolve_rows(plane, f.terms[1].first, scratch.rows2);
-  parallel_rows(plane.height, plane.values.size() * 2 * f.terms.front().first.taps.size(), [&](int, int y0, int y1) {
+  const std::size_t work = plane.values.size() * 2 * f.terms.front().first.taps.size();
+  parallel_bands(plane.height, worker_count(work), [&](int, int y0, int y1) {
     std::vector<float> term(std::size_t(plane.width));
     for (int y = y0; y < y1; ++y) {
       float* dst = plane.row(y);
@@ -254,7 +255,7 @@ Prepared prepare(const ImageF& image, double ppd, Scratch& scratch) {
   out.yy = Plane(w, h), out.cx = Plane(w, h), out.cz = Plane(w, h);
   out.edge = Plane(w, h);  // holds the luminance until the feature pass
   const int channels = image.channels;
-  parallel_rows(h, std::size_t(w) * std::size_t(h) * 16, [&](int, int y0, int y1) {
+  parallel_bands(h, worker_count(std::size_t(w) * std::size_t(h) * 16), [&](int, int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       for (int x = 0; x < w; ++x) {
         const float* p = &image.pixels[image.index(x, y)];
@@ -280,7 +281,7 @@ Prepared prepare(const ImageF& image, double ppd, Scratch& scratch) {
   convolve_rows(out.edge, fk.first, scratch.rows2);
   convolve_rows(out.edge, fk.second, scratch.rows3);
   out.point = Plane(w, h);
-  parallel_rows(h, std::size_t(w) * std::size_t(h) * 4 * fk.gauss.taps.size(), [&](int, int y0, int y1) {
+  parallel_bands(h, worker_count(std::size_t(w) * std::size_t(h) * 4 * fk.gauss.taps.size()), [&](int, int y0, int y1) {
     const std::size_t n = std::size_t(w);
     std::vector<float> ex(n), ey(n), px(n), py(n);
     for (int y = y0; y < y1; ++y) {
@@ -344,7 +345,7 @@ ImageF flip_error_map(const ImageF& test, const ImageF& reference, const FlipOpt
   const Prepared r = prepare(reference, options.pixels_per_degree, scratch);
   const ColourSpace& cs = colour_space();
   const float inv_sqrt2 = float(1.0 / std::sqrt(2.0));
-  parallel_rows(test.height, map.pixels.size() * 16, [&](int, int y0, int y1) {
+  parallel_bands(test.height, worker_count(map.pixels.size() * 16), [&](int, int y0, int y1) {
     for (std::size_t i = std::size_t(y0) * std::size_t(test.width); i < std::size_t(y1) * std::size_t(test.width);
          ++i) {
       const auto lt = filtered_hunt_lab(cs, t.yy.values[i], t.cx.values[i], t.cz.values[i]);

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "harness/compare/flip.h"
-#include "harness/compare/parallel_rows.h"
+#include "harness/core/parallel_for.h"
 
 namespace gooch::compare {
 namespace {
@@ -189,7 +189,7 @@ CompareResults compare_images(const ImageF& actual, const ImageF& reference, con
 
   {
     std::vector<BandTotals> bands(std::size_t(worker_count(values)));
-    parallel_rows(actual.height, values, [&](int band, int y0, int y1) {
+    parallel_bands(actual.height, worker_count(values), [&](int band, int y0, int y1) {
       compare_band(actual, reference, tolerance, y0, y1, bands[std::size_t(band)]);
     });
     BandTotals total;
@@ -305,7 +305,7 @@ ImageF difference_image(const ImageF& a, const ImageF& b, double amplify) {
 ImageF error_mask(const ImageF& a, const ImageF& b, const Tolerance& tolerance) {
   require_same_shape(a, b, "error_mask");
   ImageF out(a.width, a.height, 4, 0.0f);
-  parallel_rows(a.height, a.pixels.size(), [&](int, int y0, int y1) {
+  parallel_bands(a.height, worker_count(a.pixels.size()), [&](int, int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       for (int x = 0; x < a.width; ++x) {
         float d = 0;

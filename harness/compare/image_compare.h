@@ -4,7 +4,8 @@
 // dEQP's tcuImageCompare. Every channel (alpha included) is compared.
 //
 // A library of its own (gooch_compare): it depends on in-memory images
-// (harness/image/image.h) and nothing else of gooch, so that it knows no GL,
+// (harness/image/image.h) and, inside, core's parallel loop
+// (harness/core/parallel_for.h); nothing else of gooch, so that it knows no GL,
 // no image files, no runner status and no exit codes. Its verdict is Verdict
 // below; misuse (images of different sizes where one size is required)
 // throws std::invalid_argument.
@@ -51,6 +52,17 @@ struct Tolerance {
 
   bool wants_flip() const { return flip_mean.has_value() || flip_percentile.has_value(); }
   bool operator==(const Tolerance&) const = default;
+  // Every field, once (hashes of a case go through it: harness/core/fields.h).
+  template <typename F>
+  void visit(F&& f) const {
+    f("threshold", threshold);
+    f("max_fraction", max_fraction);
+    f("hard_max", hard_max);
+    f("shift_radius", shift_radius);
+    f("warn_fraction", warn_fraction);
+    f("flip_mean", flip_mean);
+    f("flip_percentile", flip_percentile);
+  }
 };
 
 struct CompareResults {

@@ -19,10 +19,17 @@ std::map<std::string, std::string> model_alias(const lighting::AnyParams& params
 
 }  // namespace
 
-Program build_model_program(const lighting::AnyParams& params, const ModelProgramOptions& options) {
+ModelProgramKey model_program_key(const lighting::AnyParams& params, const ModelProgramOptions& options) {
+  ModelProgramKey key{std::string(lighting::model_info(params).glsl_file), options};
+  key.options.per_vertex = options.per_vertex || lighting::model_needs(params).per_vertex;
+  return key;
+}
+
+Program build_model_program(const lighting::AnyParams& params, const ModelProgramOptions& requested) {
   const lighting::ModelInfo& info = lighting::model_info(params);
+  const ModelProgramOptions options = model_program_key(params, requested).options;
   const SurfaceVariant variant{std::string(info.glsl_file), options.srgb_output, options.face_normal_fallback};
-  if (!options.per_vertex && !lighting::model_needs(params).per_vertex) return build_surface_program(variant);
+  if (!options.per_vertex) return build_surface_program(variant);
   const std::vector<std::string> defines = surface_defines(variant);
   const auto aliases = model_alias(params);
   return Program({"surface_gouraud[" + std::string(info.glsl_file) + "]",

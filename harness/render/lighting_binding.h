@@ -4,6 +4,8 @@
 // SIG98 section 6 two-light approximation). The shade probe, which evaluates
 // a GLSL twin on arbitrary inputs, is shade_probe.h.
 
+#include <compare>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -19,7 +21,22 @@ struct ModelProgramOptions {
   bool per_vertex = false;   // Gouraud, even for a model that shades per pixel
   bool srgb_output = false;  // encode with the sRGB transfer function
   bool face_normal_fallback = true;  // as SurfaceVariant (surface_pass.h)
+
+  auto operator<=>(const ModelProgramOptions&) const = default;
 };
+
+// What a model's program is built from, and so the key of a cache of them:
+// the model's GLSL file and the options as build_model_program applies them
+// (per_vertex set where the model shades per vertex anyway). Compared field
+// by field (defaulted <=>), so a field added to either struct is part of the
+// key.
+struct ModelProgramKey {
+  std::string model_file;
+  ModelProgramOptions options;
+
+  auto operator<=>(const ModelProgramKey&) const = default;
+};
+ModelProgramKey model_program_key(const lighting::AnyParams& params, const ModelProgramOptions& options = {});
 
 // The surface program of the model: per pixel (surface.vert/.frag), or per
 // vertex (surface_gouraud.vert/.frag) when per_vertex is set or the model

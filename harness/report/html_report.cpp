@@ -226,15 +226,28 @@ std::string url_path(std::string_view path) {
   return out;
 }
 
+std::string html_page_start(std::string_view title) {
+  std::string out =
+      "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n";
+  out += "<title>" + escape_html(title) + "</title>\n";
+  // CDATA inside comments: raw text to an HTML parser, literal text to an XML one.
+  out += "<style>/*<![CDATA[*/\n";
+  out += report_asset("report.css");
+  out += "/*]]>*/</style>\n</head>\n<body>\n";
+  return out;
+}
+
+std::string html_page(std::string_view title, std::string_view body) {
+  std::string out = html_page_start(title);
+  out += body;
+  out += "</body>\n</html>\n";
+  return out;
+}
+
 std::string html_report(const RunResults& results, const HtmlReportOptions& options, const std::string& report_dir) {
   Page p(report_dir);
   const std::string title = options.title.empty() ? "gooch report: " + results.suite : options.title;
-  p.raw("<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n");
-  p.element("title", title);
-  // CDATA inside comments: raw text to an HTML parser, literal text to an XML one.
-  p.raw("<style>/*<![CDATA[*/\n");
-  p.raw(report_asset("report.css"));
-  p.raw("/*]]>*/</style>\n</head>\n<body>\n");
+  p.raw(html_page_start(title));
   p.element("h1", title);
 
   std::string run;

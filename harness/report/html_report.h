@@ -35,6 +35,15 @@ std::string html_report(const RunResults& results, const HtmlReportOptions& opti
 // Writes <report_dir>/index.html (creating the folder); ExitCode::output on failure.
 void write_html_report(const std::string& report_dir, const RunResults& results, const HtmlReportOptions& options = {});
 
+// Every HTML page gooch writes (this report, the figures index) starts here:
+// the doctype, the head with `title` and the embedded style sheet
+// (report.css), and the opening <body>. The one place the style comes from.
+std::string html_page_start(std::string_view title);
+
+// A whole page: html_page_start(title), `body` (well-formed XHTML whose text
+// the caller has escaped), and the closing tags.
+std::string html_page(std::string_view title, std::string_view body);
+
 // & < > " ' as character references: safe in text and in quoted attributes.
 std::string escape_html(std::string_view text);
 

@@ -3,65 +3,38 @@
 #include <xxhash.h>
 
 #include <cstdio>
+#include <new>
 #include <vector>
 
 #include "harness/core/files.h"
-
 #include "harness/render/shader_source.h"
 #include "lighting/models.h"
 
 namespace gooch::runner {
 
-namespace {
-
-class Hasher {
- public:
-  Hasher() : state_(XXH3_createState()) { XXH3_64bits_reset(state_); }
-  ~Hasher() { XXH3_freeState(state_); }
-  Hasher(const Hasher&) = delete;
-  Hasher& operator=(const Hasher&) = delete;
-  void bytes(const void* data, size_t n) { XXH3_64bits_update(state_, data, n); }
-  // Length-prefixed, so that ("ab","c") and ("a","bc") differ.
-  void text(const std::string& s) {
-    const std::uint64_t n = s.size();
-    bytes(&n, sizeof n);
-    bytes(s.data(), s.size());
-  }
-  std::string hex() const {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(XXH3_64bits_digest(state_)));
-    return buf;
-  }
-
- private:
-  XXH3_state_t* state_;
-};
-
-}  // namespace
-
-std::string hash_inputs(const CaseInputs& in) {
-  Hasher h;
-  for (const auto& [k, v] : in.parameters) {
-    h.text(k);
-    h.text(v);
-  }
-  if (in.mesh) {
-    h.bytes(in.mesh->positions.data(), in.mesh->positions.size() * sizeof(glm::vec3));
-    h.bytes(in.mesh->normals.data(), in.mesh->normals.size() * sizeof(glm::vec3));
-    h.bytes(in.mesh->indices.data(), in.mesh->indices.size() * sizeof(std::uint32_t));
-  }
-  for (const std::string& s : in.shader_sources) h.text(s);
-  h.text(in.renderer);
-  h.text(in.driver);
-  h.text(in.tool_version);
-  return h.hex();
+Xxh3Sink::Xxh3Sink() : state_(XXH3_createState()) {
+  if (!state_) throw std::bad_alloc();
+  XXH3_64bits_reset(static_cast<XXH3_state_t*>(state_));
 }
+Xxh3Sink::~Xxh3Sink() { XXH3_freeState(static_cast<XXH3_state_t*>(state_)); }
+void Xxh3Sink::bytes(const void* data, std::size_t size) {
+  XXH3_64bits_update(static_cast<XXH3_state_t*>(state_), data, size);
+}
+std::string Xxh3Sink::hex() const {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx",
+                static_cast<unsigned long long>(XXH3_64bits_digest(static_cast<XXH3_state_t*>(state_))));
+  return buf;
+}
+
+std::string hash_inputs(const CaseInputs& in) { return hash_fields(in); }
 
 CaseInputs case_inputs(const suite::CaseSpec& spec, const models::Mesh& mesh, const gl::ContextInfo& info) {
   CaseInputs in;
-  in.parameters = spec.describe();
-  // The tolerance stays in: a case that passed under a looser one is checked again.
-  in.parameters.erase("reference");  // the path; its bytes are hashed separately (file_hash)
+  in.spec = spec;
+  in.spec.name.clear();
+  in.spec.caption.clear();
+  in.spec.reference.clear();
   in.mesh = &mesh;
   const std::string own = std::string(lighting::model_info(spec.lighting).glsl_file);
   for (const render::EmbeddedShader& s : render::embedded_shader_table()) {
@@ -79,7 +52,7 @@ CaseInputs case_inputs(const suite::CaseSpec& spec, const models::Mesh& mesh, co
 std::string file_hash(const std::filesystem::path& path) {
   if (!input_exists(path)) return "";
   const std::string bytes = read_input_file(path, kMaxImageFileBytes, "reference image");
-  Hasher h;
+  Xxh3Sink h;
   h.bytes(bytes.data(), bytes.size());
   return h.hex();
 }

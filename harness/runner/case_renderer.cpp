@@ -179,14 +179,13 @@ const models::EdgeClassification& GlCaseRenderer::edges(const suite::ModelSpec& 
 }
 
 const render::Program& GlCaseRenderer::program(const suite::CaseSpec& spec, const RenderPlan& plan) {
-  const std::string key = plan.model + (plan.per_vertex ? "/vertex" : "/pixel") + (spec.srgb_output ? "/srgb" : "") +
-                          (plan.face_normal_fallback ? "/face-fallback" : "");
+  render::ModelProgramOptions options;
+  options.per_vertex = plan.per_vertex;
+  options.srgb_output = spec.srgb_output;
+  options.face_normal_fallback = plan.face_normal_fallback;
+  const render::ModelProgramKey key = render::model_program_key(spec.lighting, options);
   auto it = programs_.find(key);
   if (it == programs_.end()) {
-    render::ModelProgramOptions options;
-    options.per_vertex = plan.per_vertex;
-    options.srgb_output = spec.srgb_output;
-    options.face_normal_fallback = plan.face_normal_fallback;
     it = programs_.emplace(key, render::build_model_program(spec.lighting, options)).first;
     ++counts_.programs_built;
   }

@@ -15,6 +15,7 @@
 #include "harness/scene/camera.h"
 #include "harness/render/backface_silhouette_pass.h"
 #include "harness/render/gpu_mesh.h"
+#include "harness/render/lighting_binding.h"
 #include "harness/render/line_pass.h"
 #include "harness/render/program.h"
 #include "harness/render/render_target.h"
@@ -108,7 +109,7 @@ class GlCaseRenderer {
 
   gl::Context& context_;
   std::map<std::string, ModelEntry> models_;
-  std::map<std::string, render::Program> programs_;
+  std::map<render::ModelProgramKey, render::Program> programs_;
   std::unique_ptr<render::RenderTarget> target_;
   std::unique_ptr<render::LinePass> lines_;
   std::unique_ptr<render::BackfaceSilhouettePass> backfaces_;

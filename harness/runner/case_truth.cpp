@@ -28,27 +28,35 @@ std::vector<std::array<glm::dvec3, 2>> to_double(const std::vector<models::Segme
 
 }  // namespace
 
-std::string truth_cache_key(const suite::CaseSpec& spec, const models::Mesh& mesh, const TruthSettings& settings) {
-  // The hash of case_hash.h over what the truth depends on: the case without
-  // its judging (tolerance) and its reference, the mesh, and the sampling.
-  // No shader or GL string: the truth does not use GL.
-  CaseInputs in;
-  in.parameters = spec.describe();
-  in.parameters.erase("tolerance");
-  in.parameters.erase("reference");
-  in.mesh = &mesh;
-  in.parameters["truth.spp"] = std::to_string(settings.spp);
-  in.parameters["truth.analytic_sphere"] = settings.analytic_sphere ? "true" : "false";
+truth::TruthOptions case_truth_options(const suite::CaseSpec& spec, const TruthSettings& settings) {
+  truth::TruthOptions options;
+  options.width = spec.width;
+  options.height = spec.height;
+  options.spp = settings.spp;
   if (auto it = settings.sample_positions.find(spec.samples); it != settings.sample_positions.end()) {
-    char buf[64];
-    std::string positions;
-    for (const glm::dvec2& p : it->second) {
-      std::snprintf(buf, sizeof buf, "%.17g,%.17g;", p.x, p.y);
-      positions += buf;
-    }
-    in.parameters["truth.sample_positions"] = positions;
+    options.sample_positions = it->second;
   }
-  return hash_inputs(in);
+  options.background = spec.background;
+  return options;
+}
+
+TruthInputs truth_inputs(const suite::CaseSpec& spec, const models::Mesh& mesh, const TruthSettings& settings) {
+  TruthInputs in;
+  in.spec = spec;
+  in.spec.name.clear();
+  in.spec.caption.clear();
+  in.spec.reference.clear();
+  in.spec.tolerance = {};
+  in.spec.truth_tolerance = {};
+  in.mesh = &mesh;
+  in.options = case_truth_options(spec, settings);
+  in.options.threads = 0;
+  in.analytic_sphere = settings.analytic_sphere;
+  return in;
+}
+
+std::string truth_cache_key(const suite::CaseSpec& spec, const models::Mesh& mesh, const TruthSettings& settings) {
+  return hash_fields(truth_inputs(spec, mesh, settings));
 }
 
 ImageF render_case_truth(const suite::CaseSpec& spec, const models::Mesh& mesh,
@@ -91,14 +99,7 @@ ImageF render_case_truth(const suite::CaseSpec& spec, const models::Mesh& mesh,
     if (srgb) c = {lighting::srgb_encode(c.x), lighting::srgb_encode(c.y), lighting::srgb_encode(c.z)};
     return c;
   };
-  truth::TruthOptions options;
-  options.width = spec.width;
-  options.height = spec.height;
-  options.spp = settings.spp;
-  if (auto it = settings.sample_positions.find(spec.samples); it != settings.sample_positions.end()) {
-    options.sample_positions = it->second;
-  }
-  options.background = spec.background;
+  const truth::TruthOptions options = case_truth_options(spec, settings);
   const truth::TruthRenderer renderer(scene);
   ImageF image = renderer.render(view.camera, view.light, shader, options);
   if (!cached.empty()) {

@@ -11,6 +11,7 @@
 
 #include "harness/image/image.h"
 #include "harness/suite/case_spec.h"
+#include "harness/truth/truth_renderer.h"
 #include "models/edge_extraction.h"
 #include "models/mesh.h"
 
@@ -25,13 +26,38 @@ struct TruthSettings {
   std::filesystem::path cache_dir;    // empty: no cache
 };
 
+// The renderer's options for the case: its size and background, and the
+// sampling of `settings` (GL's sample positions for its sample count, when
+// known, else spp on a regular grid).
+truth::TruthOptions case_truth_options(const suite::CaseSpec& spec, const TruthSettings& settings);
+
+// Everything a case's truth image depends on, each a field of visit(): the
+// cache key is their hash (case_hash.h), so a field added here is part of it.
+struct TruthInputs {
+  suite::CaseSpec spec;           // less its name, caption, reference and tolerances (which judge, not draw)
+  const models::Mesh* mesh = nullptr;
+  truth::TruthOptions options;    // as the renderer gets them, threads 0 (they do not change the image)
+  bool analytic_sphere = false;
+  std::string jitter = truth::kTruthJitter;
+  std::string tool_version = GOOCH_VERSION;
+
+  template <typename F>
+  void visit(F&& f) const {
+    f("spec", spec);
+    f("mesh", mesh);
+    f("options", options);
+    f("analytic_sphere", analytic_sphere);
+    f("jitter", jitter);
+    f("tool_version", tool_version);
+  }
+};
+TruthInputs truth_inputs(const suite::CaseSpec& spec, const models::Mesh& mesh, const TruthSettings& settings);
+
 // `edges` may be null when the case draws no lines.
 ImageF render_case_truth(const suite::CaseSpec& spec, const models::Mesh& mesh,
                          const models::EdgeClassification* edges, const TruthSettings& settings);
 
-// The cache key: the case's resolved parameters, the mesh bytes, the
-// sampling (spp or GL's sample positions), the sphere flag and the tool
-// version, through hash_inputs (case_hash.h).
+// The cache key: hash_fields(truth_inputs(...)) (case_hash.h).
 std::string truth_cache_key(const suite::CaseSpec& spec, const models::Mesh& mesh, const TruthSettings& settings);
 
 }  // namespace gooch::runner

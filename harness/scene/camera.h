@@ -15,6 +15,17 @@ struct CameraSpec {
   bool orthographic = false;
   double fov_y_degrees = 30.0;  // perspective only
   double margin = 1.08;         // fitted view is this much larger than the bounding sphere
+
+  bool operator==(const CameraSpec&) const = default;
+  // Every field, once (hashes of a case go through it: harness/core/fields.h).
+  template <typename F>
+  void visit(F&& f) const {
+    f("view_direction", view_direction);
+    f("up", up);
+    f("orthographic", orthographic);
+    f("fov_y_degrees", fov_y_degrees);
+    f("margin", margin);
+  }
 };
 
 struct Camera {

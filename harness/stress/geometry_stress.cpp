@@ -90,17 +90,20 @@ class Renderer {
   }
 
   const render::Program& program(const Scene& s) {
-    const std::string key = s.normal_probe ? "normal_probe"
-                                           : std::string(lighting::model_name(s.params)) + (s.per_vertex ? "/v" : "/p");
-    auto& p = programs_[key];
-    if (!p) {
-      p = std::make_unique<render::Program>(
-          s.normal_probe ? render::build_surface_program({"harness/render/shaders/normal_probe.glsl", false})
-                         : render::build_model_program(s.params, {.per_vertex = s.per_vertex}));
+    if (s.normal_probe) {
+      if (!normal_probe_) {
+        normal_probe_ = std::make_unique<render::Program>(
+            render::build_surface_program({"harness/render/shaders/normal_probe.glsl", false}));
+      }
+      return *normal_probe_;
     }
+    const render::ModelProgramOptions options{.per_vertex = s.per_vertex};
+    auto& p = programs_[render::model_program_key(s.params, options)];
+    if (!p) p = std::make_unique<render::Program>(render::build_model_program(s.params, options));
     return *p;
   }
-  std::map<std::string, std::unique_ptr<render::Program>> programs_;
+  std::map<render::ModelProgramKey, std::unique_ptr<render::Program>> programs_;
+  std::unique_ptr<render::Program> normal_probe_;
 };
 
 // NaN, Inf or a value outside [0, 1] in any channel (colour results only;

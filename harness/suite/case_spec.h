@@ -24,6 +24,13 @@ struct ModelSpec {
   int tessellation = 0;                   // 0: the model's default
   std::map<std::string, double> options;  // further numeric options of the procedural model
   std::string describe() const;           // "procedural:teapot(tess=8)" or the file path
+  template <typename F>
+  void visit(F&& f) const {
+    f("procedural", procedural);
+    f("file", file);
+    f("tessellation", tessellation);
+    f("options", options);
+  }
 };
 
 // The generator's parameters of a procedural model: its level and its options
@@ -37,6 +44,12 @@ struct TransformSpec {
   double scale = 1.0;
   glm::dvec3 translate{0.0};
   glm::dmat4 matrix() const;
+  template <typename F>
+  void visit(F&& f) const {
+    f("rotate_degrees", rotate_degrees);
+    f("scale", scale);
+    f("translate", translate);
+  }
 };
 
 struct EdgeSpec {
@@ -48,6 +61,18 @@ struct EdgeSpec {
   // the ground truth draws exact silhouettes whatever this says.
   scene::SilhouetteMethod silhouette_method = scene::SilhouetteMethod::exact;
   bool any() const { return silhouettes || boundaries || creases; }
+  template <typename F>
+  void visit(F&& f) const {
+    f("silhouettes", silhouettes);
+    f("boundaries", boundaries);
+    f("creases", creases);
+    f("silhouette_width", silhouette_width);
+    f("boundary_width", boundary_width);
+    f("crease_width", crease_width);
+    f("crease_angle_degrees", crease_angle_degrees);
+    f("color", color);
+    f("silhouette_method", silhouette_method);
+  }
 };
 
 // GL against the double-precision ground truth: 8-bit rounding (0.5/255)
@@ -84,9 +109,36 @@ struct CaseSpec {
   compare::Tolerance truth_tolerance = truth_tolerance_default();  // against the ground truth (check --against truth)
   std::filesystem::path reference;  // absolute path of the reference image
 
-  // Every resolved parameter as text, in a stable order: the report shows it
-  // and the incremental check hashes it.
+  // Every resolved parameter as text, in a stable order, for people: the
+  // report and the provenance files show it.
   std::map<std::string, std::string> describe() const;
+
+  // Every field, once, for machines: the incremental check's hash and the
+  // truth cache key go through it (harness/core/fields.h), so a field added
+  // here is part of both. tests/harness/suite/suite_file_test.cpp pins the
+  // count of fields against this list.
+  template <typename F>
+  void visit(F&& f) const {
+    f("name", name);
+    f("caption", caption);
+    f("model", model);
+    f("transform", transform);
+    f("camera", camera);
+    f("light", light);
+    f("lighting", lighting);
+    f("has_lighting", has_lighting);
+    f("per_vertex", per_vertex);
+    f("srgb_output", srgb_output);
+    f("edges", edges);
+    f("width", width);
+    f("height", height);
+    f("samples", samples);
+    f("color_format", color_format);
+    f("background", background);
+    f("tolerance", tolerance);
+    f("truth_tolerance", truth_tolerance);
+    f("reference", reference);
+  }
 };
 
 // A contact sheet of the main job (`gooch figures`): cases side by side in

@@ -1,16 +1,15 @@
 #include "harness/truth/truth_renderer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <random>
 #include <string>
 #include <thread>
 
 #include "harness/core/error.h"
+#include "harness/core/parallel_for.h"
+#include "harness/core/portable_random.h"
 #include "harness/truth/embree_scene.h"
 
 namespace gooch::truth {
@@ -169,7 +168,9 @@ std::optional<double> intersect_sphere(const glm::dvec3& origin, const glm::dvec
   return std::nullopt;
 }
 
-struct TruthRenderer::Geometry {
+namespace detail {
+
+struct TruthGeometry {
   glm::dmat4 model{1.0}, inverse_model{1.0};
   glm::dmat3 normal_matrix{1.0};
   double orientation = 1.0;           // sign of det(model): a mirroring model matrix flips world-space winding
@@ -239,8 +240,12 @@ struct TruthRenderer::Geometry {
   }
 };
 
-TruthRenderer::TruthRenderer(const TruthScene& scene) : geometry_(std::make_unique<Geometry>()) {
-  Geometry& g = *geometry_;
+}  // namespace detail
+
+using detail::TruthGeometry;
+
+TruthRenderer::TruthRenderer(const TruthScene& scene) : geometry_(std::make_unique<TruthGeometry>()) {
+  TruthGeometry& g = *geometry_;
   const auto fail = [](const std::string& what) { throw Error(ExitCode::input, "truth renderer: " + what); };
   if (!finite(scene.model)) fail("TruthScene.model has a non-finite entry");
   const double det = glm::determinant(glm::dmat3(scene.model));
@@ -322,152 +327,172 @@ ImageF TruthRenderer::render(const scene::Camera& camera, const lighting::Vec3& 
   return image;
 }
 
+namespace {
+
+// What every row of one render shares; read-only once made.
+struct Frame {
+  const TruthGeometry& g;
+  const scene::Camera& camera;
+  const lighting::Vec3& light;
+  const Shader& shader;
+  const TruthOptions& options;
+  int width = 0, height = 0;
+  glm::dmat4 inverse_view_projection{1.0};
+  LineBins bins;
+  double line_bias = 0.0;  // in linear view depth
+  int spp = 1;             // samples a pixel
+  int grid = 1;            // n of the n x n grid (1 with custom sample positions)
+
+  // Linear view depth: distance along the gaze from the eye's plane, as the
+  // GL line pass linearises its depths.
+  double view_depth(const glm::dvec3& p) const { return glm::dot(p - camera.eye, camera.gaze); }
+};
+
+Frame make_frame(const TruthGeometry& g, const scene::Camera& camera, const lighting::Vec3& light, const Shader& shader,
+                 const TruthOptions& options) {
+  const glm::dmat4 view_projection = camera.projection * camera.view;
+  Frame f{g, camera, light, shader, options, options.width, options.height, glm::dmat4(1.0), LineBins{}, 0.0, 1, 1};
+  f.inverse_view_projection = glm::inverse(view_projection);
+  if (!finite(f.inverse_view_projection)) {
+    throw Error(ExitCode::input, "truth renderer: the camera's projection * view is not invertible");
+  }
+  f.bins = bin_lines(g.lines, g.model, view_projection, f.width, f.height);
+  f.line_bias = g.lines.depth_bias * (camera.far_plane - camera.near_plane);
+  const bool custom = !options.sample_positions.empty();
+  f.spp = custom ? int(options.sample_positions.size()) : options.spp;
+  f.grid = custom ? 1 : int(std::lround(std::sqrt(double(f.spp))));
+  return f;
+}
+
+// Where the samples of row y lie, in pixels (top-left origin), pixel by
+// pixel: the given offsets, the centres of an n x n grid, or one jittered
+// point in each grid cell. The jitter is drawn from std::mt19937 seeded by
+// the row alone (the same image for any thread count) through unit_random,
+// whose output the C++ standard fixes (std::uniform_real_distribution's it
+// does not).
+void row_sample_positions(const Frame& f, int y, std::vector<glm::dvec2>& positions) {
+  std::size_t k = 0;
+  if (!f.options.sample_positions.empty()) {
+    for (int x = 0; x < f.width; ++x) {
+      for (const glm::dvec2& offset : f.options.sample_positions) positions[k++] = glm::dvec2(x + offset.x, y + offset.y);
+    }
+    return;
+  }
+  std::mt19937 random(std::uint32_t(y) * 2654435761u + 1u);
+  const int n = f.grid;
+  for (int x = 0; x < f.width; ++x) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        const double ox = f.options.jitter ? unit_random(random) : 0.5;
+        const double oy = f.options.jitter ? unit_random(random) : 0.5;
+        positions[k++] = glm::dvec2(x + (i + ox) / n, y + (j + oy) / n);
+      }
+    }
+  }
+}
+
+// True when some visible line covers the sample at pixel position p of
+// pixel (x, y); surface_depth: the view depth of the sample's surface
+// (infinity for a miss), used by LineVisibility::sample.
+bool line_covers(const Frame& f, const glm::dvec2& p, int x, int y, double surface_depth) {
+  for (const std::uint32_t index : f.bins.at(x, y)) {
+    const ScreenSegment& s = f.bins.segments[index];
+    const glm::dvec2 ab = s.b - s.a;
+    const double len2 = glm::dot(ab, ab);
+    const double along = len2 > 0.0 ? std::clamp(glm::dot(p - s.a, ab) / len2, 0.0, 1.0) : 0.0;
+    const glm::dvec2 closest = s.a + along * ab;
+    if (glm::dot(p - closest, p - closest) > s.half_width * s.half_width) continue;
+    // The segment's point under `closest`: its window depth is affine in
+    // screen space; unprojecting gives the point itself.
+    const double window_depth = s.depth_a + along * (s.depth_b - s.depth_a);
+    const glm::dvec4 h = f.inverse_view_projection * glm::dvec4(2.0 * closest.x / f.width - 1.0,
+                                                                1.0 - 2.0 * closest.y / f.height,
+                                                                2.0 * window_depth - 1.0, 1.0);
+    const double line_depth = f.view_depth(glm::dvec3(h) / h.w);
+    double occluder_depth = surface_depth;
+    if (f.g.lines.visibility == LineVisibility::segment_point) {
+      // The surface along the ray through the segment point itself: exact,
+      // where the GL pass looks at its depth buffer around that point.
+      const CameraRay ray = camera_ray(f.inverse_view_projection, f.width, f.height, closest.x, closest.y);
+      const auto hit = f.g.nearest(ray);
+      occluder_depth = hit ? f.view_depth(ray.origin + hit->t * ray.direction) : std::numeric_limits<double>::infinity();
+    }
+    // One colour for every class: the first covering, visible line decides.
+    if (line_depth - f.line_bias <= occluder_depth) return true;
+  }
+  return false;
+}
+
+// One sample, given its camera ray and Embree's answer for the mesh.
+glm::dvec4 shade_sample(const Frame& f, int x, int y, const glm::dvec2& position, const CameraRay& ray,
+                        const std::optional<EmbreeHit>& mesh_hit) {
+  const std::optional<SurfaceHit> hit = f.g.nearest(ray, mesh_hit);
+  const glm::dvec3 point = hit ? ray.origin + hit->t * ray.direction : glm::dvec3(0.0);
+  if (!f.bins.segments.empty()) {
+    const double depth = hit ? f.view_depth(point) : std::numeric_limits<double>::infinity();
+    if (line_covers(f, position, x, y, depth)) return glm::dvec4(f.g.lines.color, 1.0);
+  }
+  if (!hit) return f.options.background;
+  const glm::dvec3 v =
+      f.camera.orthographic ? -f.camera.gaze : lighting::safe_normalize(f.camera.eye - point, -f.camera.gaze);
+  return glm::dvec4(f.shader(hit->normal, f.light, v), 1.0);
+}
+
+// A thread's buffers for one row, made once per thread.
+struct RowScratch {
+  static constexpr int packet = EmbreeTriangleScene::packet_size;
+  explicit RowScratch(const Frame& f)
+      : positions(std::size_t(f.width) * std::size_t(f.spp)), rays(positions.size()), sums(std::size_t(f.width)) {}
+  std::vector<glm::dvec2> positions;
+  std::vector<CameraRay> rays;
+  std::vector<glm::dvec4> sums;  // per pixel of the row
+  std::array<glm::vec3, packet> origins{}, directions{};
+  std::array<std::optional<EmbreeHit>, packet> mesh_hits{};
+};
+
+// Row y of the image: its samples, traced eight at a time (neighbours in a
+// packet are coherent), shaded and box-filtered into their pixels.
+void render_row(const Frame& f, int y, RowScratch& s, ImageD& image) {
+  row_sample_positions(f, y, s.positions);
+  for (std::size_t k = 0; k < s.positions.size(); ++k) {
+    s.rays[k] = camera_ray(f.inverse_view_projection, f.width, f.height, s.positions[k].x, s.positions[k].y);
+  }
+  std::fill(s.sums.begin(), s.sums.end(), glm::dvec4(0.0));
+  const std::size_t row_samples = s.positions.size();
+  for (std::size_t first = 0; first < row_samples; first += RowScratch::packet) {
+    const int count = int(std::min<std::size_t>(RowScratch::packet, row_samples - first));
+    if (f.g.embree) {
+      for (int q = 0; q < count; ++q) {
+        s.origins[q] = glm::vec3(s.rays[first + q].origin);
+        s.directions[q] = glm::vec3(s.rays[first + q].direction);
+      }
+      f.g.embree->intersect_packet(s.origins.data(), s.directions.data(), count, 0.0f, 1.0f, s.mesh_hits.data());
+    }
+    for (int q = 0; q < count; ++q) {
+      const std::size_t sample = first + std::size_t(q);
+      const int x = int(sample / std::size_t(f.spp));
+      s.sums[std::size_t(x)] += shade_sample(f, x, y, s.positions[sample], s.rays[sample], s.mesh_hits[q]);
+    }
+  }
+  const double inv_spp = 1.0 / f.spp;
+  for (int x = 0; x < f.width; ++x) {
+    const glm::dvec4 mean = s.sums[std::size_t(x)] * inv_spp;
+    for (int c = 0; c < 4; ++c) image.at(x, y, c) = mean[c];
+  }
+}
+
+}  // namespace
+
 ImageD TruthRenderer::render_double(const scene::Camera& camera, const lighting::Vec3& light, const Shader& shader,
                                     const TruthOptions& options) const {
   check_options(options);
   if (!shader) throw Error(ExitCode::internal, "truth renderer: render() called without a shader");
-  const Geometry& g = *geometry_;
-  const glm::dmat4 view_projection = camera.projection * camera.view;
-  const glm::dmat4 inverse_view_projection = glm::inverse(view_projection);
-  if (!finite(inverse_view_projection)) {
-    throw Error(ExitCode::input, "truth renderer: the camera's projection * view is not invertible");
-  }
-  const int width = options.width, height = options.height;
-  const LineBins bins = bin_lines(g.lines, g.model, view_projection, width, height);
-  const bool has_lines = !bins.segments.empty();
-  const bool custom = !options.sample_positions.empty();
-  const int spp = custom ? int(options.sample_positions.size()) : options.spp;
-  const int n = custom ? 1 : int(std::lround(std::sqrt(double(spp))));
-  const double inv_spp = 1.0 / spp;
-
-  ImageD image(width, height, 4);
-  std::atomic<int> next_row{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-
-  // Linear view depth: distance along the gaze from the eye's plane, as the
-  // GL line pass linearises its depths.
-  const auto view_depth = [&](const glm::dvec3& p) { return glm::dot(p - camera.eye, camera.gaze); };
-  const double line_bias = g.lines.depth_bias * (camera.far_plane - camera.near_plane);
-
-  // True when some visible line covers the sample at pixel position p of
-  // pixel (x, y); surface_depth: the view depth of the sample's surface
-  // (infinity for a miss), used by LineVisibility::sample.
-  const auto line_covers = [&](const glm::dvec2& p, int x, int y, double surface_depth) {
-    for (const std::uint32_t index : bins.at(x, y)) {
-      const ScreenSegment& s = bins.segments[index];
-      const glm::dvec2 ab = s.b - s.a;
-      const double len2 = glm::dot(ab, ab);
-      const double along = len2 > 0.0 ? std::clamp(glm::dot(p - s.a, ab) / len2, 0.0, 1.0) : 0.0;
-      const glm::dvec2 closest = s.a + along * ab;
-      if (glm::dot(p - closest, p - closest) > s.half_width * s.half_width) continue;
-      // The segment's point under `closest`: its window depth is affine in
-      // screen space; unprojecting gives the point itself.
-      const double window_depth = s.depth_a + along * (s.depth_b - s.depth_a);
-      const glm::dvec4 h =
-          inverse_view_projection *
-          glm::dvec4(2.0 * closest.x / width - 1.0, 1.0 - 2.0 * closest.y / height, 2.0 * window_depth - 1.0, 1.0);
-      const double line_depth = view_depth(glm::dvec3(h) / h.w);
-      double occluder_depth = surface_depth;
-      if (g.lines.visibility == LineVisibility::segment_point) {
-        // The surface along the ray through the segment point itself: exact,
-        // where the GL pass looks at its depth buffer around that point.
-        const CameraRay ray = camera_ray(inverse_view_projection, width, height, closest.x, closest.y);
-        const auto hit = g.nearest(ray);
-        occluder_depth =
-            hit ? view_depth(ray.origin + hit->t * ray.direction) : std::numeric_limits<double>::infinity();
-      }
-      // One colour for every class: the first covering, visible line decides.
-      if (line_depth - line_bias <= occluder_depth) return true;
-    }
-    return false;
-  };
-
-  // One sample, given its camera ray and Embree's answer for the mesh.
-  const auto shade_sample = [&](int x, int y, const glm::dvec2& position, const CameraRay& ray,
-                                const std::optional<EmbreeHit>& mesh_hit) -> glm::dvec4 {
-    const std::optional<SurfaceHit> hit = g.nearest(ray, mesh_hit);
-    const glm::dvec3 point = hit ? ray.origin + hit->t * ray.direction : glm::dvec3(0.0);
-    if (has_lines) {
-      const double depth = hit ? view_depth(point) : std::numeric_limits<double>::infinity();
-      if (line_covers(position, x, y, depth)) return glm::dvec4(g.lines.color, 1.0);
-    }
-    if (!hit) return options.background;
-    const glm::dvec3 v =
-        camera.orthographic ? -camera.gaze : lighting::safe_normalize(camera.eye - point, -camera.gaze);
-    return glm::dvec4(shader(hit->normal, light, v), 1.0);
-  };
-
-  const auto work = [&] {
-    constexpr int packet = EmbreeTriangleScene::packet_size;
-    const std::size_t row_samples = std::size_t(width) * std::size_t(spp);
-    std::vector<glm::dvec2> positions(row_samples);
-    std::vector<CameraRay> rays(row_samples);
-    std::array<glm::vec3, packet> origins{}, directions{};
-    std::array<std::optional<EmbreeHit>, packet> mesh_hits{};
-    std::vector<glm::dvec4> sums(row_samples / std::size_t(spp));  // per pixel of the row
-    try {
-      for (int y = next_row++; y < height && !failed; y = next_row++) {
-        // Jitter from a small generator seeded per row: deterministic whatever the thread count.
-        std::minstd_rand random(std::uint_fast32_t(y) * 2654435761u + 1u);
-        std::uniform_real_distribution<double> unit(0.0, 1.0);
-        std::size_t k = 0;
-        for (int x = 0; x < width && custom; ++x) {
-          for (const glm::dvec2& offset : options.sample_positions) {
-            positions[k] = glm::dvec2(x + offset.x, y + offset.y);
-            rays[k] = camera_ray(inverse_view_projection, width, height, positions[k].x, positions[k].y);
-            ++k;
-          }
-        }
-        for (int x = 0; x < width && !custom; ++x) {
-          for (int j = 0; j < n; ++j) {
-            for (int i = 0; i < n; ++i, ++k) {
-              const double ox = options.jitter ? unit(random) : 0.5, oy = options.jitter ? unit(random) : 0.5;
-              positions[k] = glm::dvec2(x + (i + ox) / n, y + (j + oy) / n);
-              rays[k] = camera_ray(inverse_view_projection, width, height, positions[k].x, positions[k].y);
-            }
-          }
-        }
-        std::fill(sums.begin(), sums.end(), glm::dvec4(0.0));
-        // Samples in row order, eight at a time: neighbours in a packet are coherent.
-        for (std::size_t first = 0; first < row_samples; first += packet) {
-          const int count = int(std::min<std::size_t>(packet, row_samples - first));
-          if (g.embree) {
-            for (int q = 0; q < count; ++q) {
-              origins[q] = glm::vec3(rays[first + q].origin);
-              directions[q] = glm::vec3(rays[first + q].direction);
-            }
-            g.embree->intersect_packet(origins.data(), directions.data(), count, 0.0f, 1.0f, mesh_hits.data());
-          }
-          for (int q = 0; q < count; ++q) {
-            const std::size_t sample = first + std::size_t(q);
-            const int x = int(sample / std::size_t(spp));
-            sums[std::size_t(x)] += shade_sample(x, y, positions[sample], rays[sample], mesh_hits[q]);
-          }
-        }
-        for (int x = 0; x < width; ++x) {
-          const glm::dvec4 mean = sums[std::size_t(x)] * inv_spp;
-          for (int c = 0; c < 4; ++c) image.at(x, y, c) = mean[c];
-        }
-      }
-    } catch (...) {
-      const std::lock_guard lock(error_mutex);
-      if (!error) error = std::current_exception();
-      failed = true;
-    }
-  };
-
-  int threads = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, height);
-  {
-    // jthread: joined on scope exit, also when starting a later one throws.
-    std::vector<std::jthread> pool;
-    pool.reserve(std::size_t(threads - 1));
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-  }
-  if (error) std::rethrow_exception(error);
+  const Frame frame = make_frame(*geometry_, camera, light, shader, options);
+  ImageD image(frame.width, frame.height, 4);
+  const int threads = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
+  parallel_for(
+      frame.height, threads, [&] { return RowScratch(frame); },
+      [&](RowScratch& scratch, int y) { render_row(frame, y, scratch, image); });
   return image;
 }
 

@@ -29,8 +29,10 @@
 //   SRGB_OUTPUT. render() rounds the double result to float once, at the end.
 // - Supersampling: spp = n*n samples on a regular n x n grid in each pixel
 //   (centres of the n x n sub-cells; spp = 1 is exactly the pixel centre), or a
-//   jittered one (one uniform random sample per sub-cell, seeded per row, so the
-//   image does not depend on the thread count);
+//   jittered one (one uniform random sample per sub-cell from std::mt19937
+//   seeded per row, read through core's unit_random as the metal stripes are,
+//   so the image depends neither on the thread count nor on the standard
+//   library);
 //   the pixel is their box-filtered mean, as an MSAA resolve averages its samples.
 //   RGB and alpha are both means: a surface or line sample has alpha 1, a miss
 //   has the background's colour and alpha.
@@ -127,8 +129,25 @@ struct TruthOptions {
   // silhouettes is compared like for like.
   std::vector<glm::dvec2> sample_positions;
   glm::dvec4 background{1.0, 1.0, 1.0, 1.0};
-  int threads = 0;  // 0: std::thread::hardware_concurrency()
+  int threads = 0;  // 0: std::thread::hardware_concurrency(); the image does not depend on it
+
+  // Every field, once (the truth cache key hashes them: harness/core/fields.h).
+  template <typename F>
+  void visit(F&& f) const {
+    f("width", width);
+    f("height", height);
+    f("spp", spp);
+    f("jitter", jitter);
+    f("sample_positions", sample_positions);
+    f("background", background);
+    f("threads", threads);
+  }
 };
+
+// How the jittered samples are drawn (row_sample_positions in
+// truth_renderer.cpp), named so that a cache of truth images keys on it: a
+// change of generator must not reuse images drawn with the old one.
+inline constexpr const char* kTruthJitter = "std::mt19937 per row (y * 2654435761 + 1), unit_random";
 
 // A camera ray: origin on the near plane, origin + direction on the far plane.
 struct CameraRay {
@@ -150,6 +169,9 @@ std::optional<double> intersect_sphere(const glm::dvec3& origin, const glm::dvec
 using ImageD = ImageT<double>;
 
 class EmbreeTriangleScene;
+namespace detail {
+struct TruthGeometry;  // the validated scene in world space, with its BVH (truth_renderer.cpp)
+}  // namespace detail
 
 class TruthRenderer {
  public:
@@ -170,8 +192,7 @@ class TruthRenderer {
                        const TruthOptions& options) const;
 
  private:
-  struct Geometry;
-  std::unique_ptr<Geometry> geometry_;
+  std::unique_ptr<detail::TruthGeometry> geometry_;
 };
 
 }  // namespace gooch::truth

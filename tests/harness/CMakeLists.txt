@@ -5,6 +5,7 @@ gooch_add_test_binary(harness GL
     render/render_target_test.cpp
     render/shader_source_test.cpp
     render/line_pass_test.cpp
+    render/lighting_binding_test.cpp
     image_io/image_io_test.cpp
     cli/cli_test.cpp
   LIBS gooch_render gooch_image_io)

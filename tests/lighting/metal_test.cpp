@@ -8,11 +8,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
+#include <thread>
 
 #include "harness/core/error.h"
 #include "lighting/gooch.h"
 #include "tests/lighting/shading_cases.h"
+#include "tests/support/field_perturbation.h"
 
 namespace gooch::lighting {
 namespace {
@@ -68,6 +71,31 @@ TEST(Metal, SameSeedSameStripesOtherSeedOthers) {
   EXPECT_NE(metal_stripe_table(a), metal_stripe_table(b));
   const Vec3 n = glm::normalize(Vec3(0.3, 0.2, 0.9));
   EXPECT_EQ(metal(a, n, kLight, n), metal(plain(), n, kLight, n));
+}
+
+// The CPU twin keeps each thread's last stripe table; its key is every field
+// of the parameters. After shading with the defaults, shading with any one
+// field changed gives what a thread with an empty cache gives.
+TEST(Metal, TheStripeTableCacheFollowsEveryField) {
+  const MetalParams base;
+  const Vec3 n = glm::normalize(Vec3(0.8, 0.1, 0.5)), l = glm::normalize(Vec3(0.3, 0.4, 1.0)), v(0.0, 0.0, 1.0);
+  const auto shade_or_error = [&](const MetalParams& p) -> std::optional<Color> {
+    try {
+      return metal(p, n, l, v);
+    } catch (const Error&) {
+      return std::nullopt;  // a changed field the table rejects (variant 2): it must be rejected alike
+    }
+  };
+  int fields = 0;
+  gooch::testing::for_each_field_change<MetalParams>(base, [&](const MetalParams& changed, const std::string& path) {
+    metal(base, n, l, v);  // the cache now holds the defaults' table
+    const std::optional<Color> cached = shade_or_error(changed);
+    std::optional<Color> fresh;
+    std::thread([&] { fresh = shade_or_error(changed); }).join();  // a new thread: an empty cache
+    EXPECT_EQ(cached, fresh) << path;
+    ++fields;
+  });
+  EXPECT_EQ(fields, 17);  // one change a field of visit() (axis and kd: their x)
 }
 
 TEST(Metal, TheStripeNearestTheLightIsWhite) {

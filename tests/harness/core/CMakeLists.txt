@@ -1,1 +1,3 @@
-gooch_add_test_binary(core SOURCES files_test.cpp paths_test.cpp LIBS gooch_core NO_GL NO_OIIO)
+gooch_add_test_binary(core NO_GL NO_OIIO
+  SOURCES fields_test.cpp files_test.cpp parallel_for_test.cpp paths_test.cpp portable_random_test.cpp
+  LIBS gooch_core)

@@ -123,5 +123,26 @@ TEST(HtmlEscape, AllFiveCharacters) {
   EXPECT_FALSE(report_asset("report.js").empty());
 }
 
+// Every page gooch writes takes its style from one place: the figures index
+// (report::html_page) and the run report carry the same embedded report.css.
+TEST(HtmlPage, EveryPageCarriesTheOneStyleSheet) {
+  const std::string page = html_page("figures <&>", "<h1>a</h1>\n<img class=\"sheet\" src=\"x.png\" alt=\"x\"/>\n");
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(page.c_str())) << page;
+  const pugi::xml_node html = doc.child("html");
+  EXPECT_STREQ(html.child("head").child_value("title"), "figures <&>");
+  std::string style;  // the style element's text, CDATA sections included
+  for (const pugi::xml_node n : html.child("head").child("style").children()) style += n.value();
+  const std::string css(report_asset("report.css"));
+  ASSERT_FALSE(css.empty());
+  EXPECT_NE(style.find(css), std::string::npos) << style.substr(0, 200);
+  EXPECT_NE(css.find("img.sheet"), std::string::npos);  // the figures index's rules live there too
+  EXPECT_STREQ(html.child("body").child_value("h1"), "a");
+
+  const std::string report = html_report(testing::sample_run());
+  EXPECT_EQ(report.rfind(html_page_start("gooch report: " + testing::sample_run().suite), 0), 0u)
+      << "the run report starts with the same head";
+}
+
 }  // namespace
 }  // namespace gooch::report

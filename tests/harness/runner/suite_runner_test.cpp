@@ -210,45 +210,6 @@ TEST_F(GlSuiteRunner, IncrementalSkipsExactlyTheUnchangedCases) {
   EXPECT_EQ(r["sphere-gooch"], Status::unchanged);
 }
 
-TEST(CaseHash, EveryInputChangesTheHash) {
-  models::Mesh mesh;
-  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  mesh.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
-  mesh.indices = {0, 1, 2};
-  CaseInputs base;
-  base.parameters = {{"lighting.model", "gooch"}, {"lighting.b", "0.4"}};
-  base.mesh = &mesh;
-  base.shader_sources = {"void main() {}"};
-  base.renderer = "llvmpipe (LLVM 15.0.6, 256 bits)";
-  base.driver = "4.5 (Core Profile) Mesa 22.3.6";
-  const std::string h0 = hash_inputs(base);
-  EXPECT_EQ(hash_inputs(base), h0);  // deterministic
-  CaseInputs c = base;
-  c.parameters["lighting.b"] = "0.5";
-  EXPECT_NE(hash_inputs(c), h0);
-  models::Mesh moved = mesh;
-  moved.positions[1].x = 1.0001f;
-  c = base;
-  c.mesh = &moved;
-  EXPECT_NE(hash_inputs(c), h0);
-  moved = mesh;
-  moved.normals[0].z = -1.0f;
-  c.mesh = &moved;
-  EXPECT_NE(hash_inputs(c), h0);
-  c = base;
-  c.shader_sources[0] += " ";
-  EXPECT_NE(hash_inputs(c), h0);
-  c = base;
-  c.renderer = "NVIDIA H100";
-  EXPECT_NE(hash_inputs(c), h0);
-  c = base;
-  c.driver = "4.5 (Core Profile) Mesa 23.0.0";
-  EXPECT_NE(hash_inputs(c), h0);
-  c = base;
-  c.tool_version = "9.9.9";
-  EXPECT_NE(hash_inputs(c), h0);
-}
-
 // An interrupted bless (the writer killed mid-write) leaves the old reference intact.
 TEST(ReferenceWrite, InterruptedWriteLeavesTheOldFileIntact) {
   const fs::path dir = fs::temp_directory_path() / ("gooch-interrupt-" + std::to_string(getpid()));

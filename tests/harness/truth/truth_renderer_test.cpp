@@ -7,11 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <glm/gtc/matrix_transform.hpp>
 #include <sstream>
 #include <vector>
 
 #include "harness/core/error.h"
+#include "harness/core/portable_random.h"
 #include "lighting/lambert.h"
 #include "models/procedural.h"
 
@@ -445,6 +447,45 @@ TEST(TruthSampling, JitteredRenderIsTheSameForAnyThreadCount) {
   options.jitter = false;
   const ImageF regular = renderer.render(camera, scene::paper_light_direction(camera), shader, options);
   EXPECT_NE(one.pixels, regular.pixels);  // the jitter moved samples across the silhouette
+}
+
+// The jitter comes from std::mt19937 seeded per row through unit_random
+// (harness/core/portable_random.h), whose outputs the standard fixes: the
+// sample of each pixel is found again here from the engine alone. An
+// orthographic view of the unit sphere down -z makes the hit normal's x, y
+// the sample's world position, and the shader returns them as colour.
+TEST(TruthSampling, JitterIsDrawnFromThePortableGenerator) {
+  TruthScene scene;
+  scene.sphere = AnalyticSphere{};
+  scene::Camera camera;
+  camera.orthographic = true;
+  camera.eye = glm::dvec3(0.0, 0.0, 3.0);
+  camera.gaze = glm::dvec3(0.0, 0.0, -1.0);
+  camera.near_plane = 1.0;
+  camera.far_plane = 5.0;
+  camera.view = glm::lookAt(camera.eye, glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0));
+  camera.projection = glm::ortho(-1.0, 1.0, -1.0, 1.0, camera.near_plane, camera.far_plane);
+  const Shader position_as_colour = [](const lighting::Vec3& n, const lighting::Vec3&, const lighting::Vec3&) {
+    return lighting::Color(n.x, n.y, 0.0);
+  };
+  TruthOptions options;
+  options.width = options.height = 16;
+  options.spp = 1;
+  options.jitter = true;
+  const ImageD image = TruthRenderer(scene).render_double(camera, glm::dvec3(0.0, 0.0, 1.0), position_as_colour, options);
+  int checked = 0;
+  for (int y = 4; y < 12; ++y) {
+    std::mt19937 engine(std::uint32_t(y) * 2654435761u + 1u);
+    for (int x = 0; x < 16; ++x) {
+      const double px = x + unit_random(engine), py = y + unit_random(engine);
+      const double wx = 2.0 * px / 16 - 1.0, wy = 1.0 - 2.0 * py / 16;
+      if (wx * wx + wy * wy > 0.9) continue;  // off the sphere or close to its rim
+      EXPECT_NEAR(image.at(x, y, 0), wx, 1e-12) << "pixel " << x << "," << y;
+      EXPECT_NEAR(image.at(x, y, 1), wy, 1e-12) << "pixel " << x << "," << y;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 40);
 }
 
 TEST(TruthSampling, InvalidInputIsReportedWithTheField) {

@@ -1,0 +1,53 @@
+// The case structs name every field once, in visit(): the incremental
+// check's hash and the truth cache key are made through it
+// (harness/core/fields.h). Each struct's fields are bound here one by one, so
+// adding a field stops this file compiling until the count below, and with
+// it the struct's visit(), is brought up to date.
+#include "harness/suite/case_spec.h"
+
+#include <gtest/gtest.h>
+
+#include "harness/core/fields.h"
+
+namespace gooch::suite {
+namespace {
+
+TEST(CaseFields, VisitNamesEveryFieldOfEveryCaseStruct) {
+  {
+    const CaseSpec s;
+    [[maybe_unused]] const auto& [name, caption, model, transform, camera, light, lighting, has_lighting, per_vertex,
+                                  srgb_output, edges, width, height, samples, color_format, background, tolerance,
+                                  truth_tolerance, reference] = s;
+    EXPECT_EQ(visited_field_count(s), 19);
+  }
+  {
+    const ModelSpec s;
+    [[maybe_unused]] const auto& [procedural, file, tessellation, options] = s;
+    EXPECT_EQ(visited_field_count(s), 4);
+  }
+  {
+    const TransformSpec s;
+    [[maybe_unused]] const auto& [rotate_degrees, scale, translate] = s;
+    EXPECT_EQ(visited_field_count(s), 3);
+  }
+  {
+    const EdgeSpec s;
+    [[maybe_unused]] const auto& [silhouettes, boundaries, creases, silhouette_width, boundary_width, crease_width,
+                                  crease_angle_degrees, color, silhouette_method] = s;
+    EXPECT_EQ(visited_field_count(s), 9);
+  }
+  {
+    const scene::CameraSpec s;
+    [[maybe_unused]] const auto& [view_direction, up, orthographic, fov_y_degrees, margin] = s;
+    EXPECT_EQ(visited_field_count(s), 5);
+  }
+  {
+    const compare::Tolerance s;
+    [[maybe_unused]] const auto& [threshold, max_fraction, hard_max, shift_radius, warn_fraction, flip_mean,
+                                  flip_percentile] = s;
+    EXPECT_EQ(visited_field_count(s), 7);
+  }
+}
+
+}  // namespace
+}  // namespace gooch::suite
