@@ -106,9 +106,14 @@ void validate_mesh(const Mesh& mesh) {
                                      std::to_string(mesh.positions.size()) + " vertices, expected one per vertex");
   }
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    if (!finite(mesh.positions[i])) {
-      throw Error(ExitCode::input, name + ": vertex " + std::to_string(i) + " has a non-finite position " +
-                                       vec_text(mesh.positions[i]));
+    const glm::vec3& p = mesh.positions[i];
+    if (!finite(p)) {
+      throw Error(ExitCode::input, name + ": vertex " + std::to_string(i) + " has a non-finite position " + vec_text(p));
+    }
+    if (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) > kMaxCoordinate) {
+      throw Error(ExitCode::input, name + ": vertex " + std::to_string(i) + " at " + vec_text(p) +
+                                       " has a coordinate beyond +-1e18: squared distances overflow single precision "
+                                       "there (every triangle would measure zero area); rescale the model");
     }
   }
   for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
@@ -127,7 +132,8 @@ void validate_mesh(const Mesh& mesh) {
 }
 
 std::size_t drop_degenerate_triangles(Mesh& mesh, double relative_area) {
-  const double diagonal = double(glm::length(mesh.bounds().size()));
+  const Bounds b = mesh.bounds();
+  const double diagonal = glm::length(glm::dvec3(b.max) - glm::dvec3(b.min));  // in double: no overflow
   const double min_twice_area = 2.0 * relative_area * diagonal * diagonal;
   std::vector<std::uint32_t> kept;
   kept.reserve(mesh.indices.size());

@@ -32,6 +32,10 @@ struct Mesh {
   // normalize_to_unit_box moved and scaled the mesh), so the original scale
   // stays available.
   glm::dmat4 source_transform{1.0};
+  // What the import found that a user should know before trusting a render
+  // (models/mesh_sanity.h: inward winding, doubled faces, ...); reports show
+  // them beside the case's result.
+  std::vector<std::string> warnings;
 
   std::size_t triangle_count() const { return indices.size() / 3; }
   Bounds bounds() const;
@@ -50,8 +54,15 @@ struct Mesh {
 // Throws gooch::Error(ExitCode::input) naming mesh.name and the offending
 // element: no triangles, an index count not a multiple of 3, an index out of
 // range (triangle and corner), a non-finite position or normal (vertex index),
-// or a normal count different from the position count.
+// a coordinate beyond +-kMaxCoordinate, or a normal count different from the
+// position count.
 void validate_mesh(const Mesh& mesh);
+
+// Positions are single precision, and the clean-up measures squared
+// distances in it: past 1e18 a squared difference can overflow (3.4e38), so
+// every triangle would measure zero area (what a file with coordinates near
+// 1e38 used to be told). Larger coordinates are refused as what they are.
+inline constexpr float kMaxCoordinate = 1e18f;
 
 // Drops triangles whose area is zero or below `relative_area` times the
 // squared bounding-box diagonal (a scale-free test, so a tiny model is not

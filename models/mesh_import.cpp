@@ -6,9 +6,13 @@
 #include <assimp/IOStream.hpp>
 #include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
+#include <cctype>
+#include <charconv>
 #include <cstring>
 #include <map>
 #include <memory>
+#include <sstream>
+#include <vector>
 
 #include "harness/core/error.h"
 #include "harness/core/files.h"
@@ -90,7 +94,160 @@ class CheckedIOSystem : public Assimp::IOSystem {
   std::string why_;
 };
 
+
+// Bytes of a PLY scalar type, 0 for an unknown one.
+std::uint64_t ply_type_size(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32") {
+    return 4;
+  }
+  if (type == "double" || type == "float64") return 8;
+  return 0;
+}
+
+struct PlyProperty {
+  bool list = false;
+  std::uint64_t count_bytes = 0, value_bytes = 0;  // list: the length's type and each item's; else value_bytes
+};
+
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+// "4 vertex and 2 face elements"
+std::string element_counts(const std::vector<PlyElement>& elements) {
+  std::string s;
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    if (i > 0) s += i + 1 == elements.size() ? " and " : ", ";
+    s += std::to_string(elements[i].count) + " " + elements[i].name;
+  }
+  return s + (elements.size() == 1 && elements[0].count == 1 ? " element" : " elements");
+}
+
+// Whitespace-separated values of an ASCII body, with their line numbers.
+class Tokens {
+ public:
+  Tokens(std::string_view text, std::size_t first_line) : text_(text), line_(first_line) {}
+  bool next(std::string_view& token) {
+    while (at_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[at_]))) {
+      if (text_[at_] == '\n') ++line_;
+      ++at_;
+    }
+    if (at_ == text_.size()) return false;
+    const std::size_t begin = at_;
+    while (at_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[at_]))) ++at_;
+    token = text_.substr(begin, at_ - begin);
+    return true;
+  }
+  std::size_t line() const { return line_; }
+
+ private:
+  std::string_view text_;
+  std::size_t at_ = 0, line_;
+};
+
 }  // namespace
+
+std::string ply_body_mismatch(std::string_view bytes) {
+  if (bytes.substr(0, 3) != "ply") return "";
+  const std::size_t end = bytes.find("end_header");
+  if (end == std::string_view::npos) return "";  // assimp reports a header without an end
+  std::size_t body = bytes.find('\n', end);
+  body = body == std::string_view::npos ? bytes.size() : body + 1;
+  std::istringstream header{std::string(bytes.substr(0, end))};
+  std::string format;
+  std::vector<PlyElement> elements;
+  std::size_t header_lines = 1;
+  for (std::string line; std::getline(header, line); ++header_lines) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "format") {
+      words >> format;
+    } else if (keyword == "element") {
+      PlyElement e;
+      std::string count;
+      words >> e.name >> count;
+      const auto [p, ec] = std::from_chars(count.data(), count.data() + count.size(), e.count);
+      if (ec != std::errc() || p != count.data() + count.size()) return "";  // malformed: assimp's to report
+      elements.push_back(e);
+    } else if (keyword == "property" && !elements.empty()) {
+      PlyProperty prop;
+      std::string type;
+      words >> type;
+      if (type == "list") {
+        std::string count_type, item_type;
+        words >> count_type >> item_type;
+        prop.list = true;
+        prop.count_bytes = ply_type_size(count_type);
+        prop.value_bytes = ply_type_size(item_type);
+      } else {
+        prop.value_bytes = ply_type_size(type);
+      }
+      if (prop.value_bytes == 0 || (prop.list && prop.count_bytes == 0)) return "";
+      elements.back().properties.push_back(prop);
+    }
+  }
+  if (elements.empty()) return "";
+  const std::string declared = "the PLY header declares " + element_counts(elements);
+  if (format == "ascii") {
+    Tokens tokens(bytes.substr(body), header_lines + 1);
+    std::string_view token;
+    for (const PlyElement& e : elements) {
+      if (e.properties.empty()) continue;  // holds no values, however many it counts
+      for (std::uint64_t i = 0; i < e.count; ++i) {
+        for (const PlyProperty& prop : e.properties) {
+          std::uint64_t values = 1;
+          if (prop.list) {
+            if (!tokens.next(token)) values = ~std::uint64_t(0);
+            else {
+              const auto [p, ec] = std::from_chars(token.data(), token.data() + token.size(), values);
+              if (ec != std::errc() || p != token.data() + token.size()) {
+                return declared + ", but line " + std::to_string(tokens.line()) + " gives '" + std::string(token) +
+                       "' where " + e.name + " " + std::to_string(i + 1) + " needs a list length";
+              }
+            }
+          }
+          for (std::uint64_t v = 0; v < values; ++v) {
+            if (!tokens.next(token)) {
+              return declared + ", but the body ends inside " + e.name + " " + std::to_string(i + 1) + " of " +
+                     std::to_string(e.count) + " (line " + std::to_string(tokens.line()) +
+                     "): the file is truncated, or its header's counts are wrong";
+            }
+          }
+        }
+      }
+    }
+    if (tokens.next(token)) {
+      const std::size_t line = tokens.line();
+      std::size_t more = 1;
+      while (tokens.next(token)) ++more;
+      return declared + ", but " + std::to_string(more) + " more value" + (more == 1 ? "" : "s") +
+             " follow the last of them (from line " + std::to_string(line) + "): its header's counts are wrong";
+    }
+    return "";
+  }
+  // Binary: at least the bytes the elements need (every list empty).
+  const std::uint64_t have = bytes.size() - body;
+  std::uint64_t need = 0;
+  for (const PlyElement& e : elements) {
+    std::uint64_t each = 0;
+    for (const PlyProperty& prop : e.properties) each += prop.list ? prop.count_bytes : prop.value_bytes;
+    if (each > 0 && e.count > (~std::uint64_t(0) - need) / each) {
+      need = ~std::uint64_t(0);
+      break;
+    }
+    need += e.count * each;
+  }
+  if (need > have) {
+    return declared + ", which need at least " + describe_size(need) + " of binary data, but the file holds " +
+           describe_size(have) + " after its header: the file is truncated, or its header's counts are wrong";
+  }
+  return "";
+}
 
 Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options, ImportReport* report) {
   const std::string name = file.string();
@@ -98,10 +255,14 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
   // at most kMaxMeshFileBytes: a 2 GB sparse OBJ is refused before a byte of
   // it is parsed); assimp then reads these bytes, never the path.
   auto bytes = std::make_shared<const std::string>(read_input_file(file, kMaxMeshFileBytes, "mesh file"));
+  const std::string extension = file.extension().string();
+  if (extension == ".ply" || extension == ".PLY") {
+    // The counts of the header against the body, before assimp trusts them.
+    if (const std::string why = ply_body_mismatch(*bytes); !why.empty()) throw Error(ExitCode::input, name + ": " + why);
+  }
   Assimp::Importer importer;
   auto* io = new CheckedIOSystem(name, bytes);
   importer.SetIOHandler(io);  // the importer owns it
-  const std::string extension = file.extension().string();
   if (extension.empty() || !importer.IsExtensionSupported(extension)) {
     std::string known;
     importer.GetExtensionList(known);
@@ -174,6 +335,11 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
     throw Error(ExitCode::input, name + ": every one of the file's triangles has zero area");
   }
   const bool generate = options.regenerate_normals || !all_have_normals;
+  // Winding and topology, before normals are made from the winding.
+  r.sanity = check_mesh_sanity(mesh);
+  if (generate) r.sanity.corners = r.sanity.normals_against_winding = 0;  // the file's normals are not used
+  if (options.fix_winding) r.fix = fix_winding(mesh, r.sanity);
+  mesh.warnings = sanity_warnings(r.sanity, r.fix);
   if (generate) {
     compute_crease_normals(mesh, options.crease_angle_degrees, options.weld_tolerance);
     r.normals_generated = true;

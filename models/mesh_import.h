@@ -7,8 +7,11 @@
 // bounding box with the original placement kept in Mesh::source_transform.
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "models/mesh.h"
+#include "models/mesh_sanity.h"
 
 namespace gooch::models {
 
@@ -20,6 +23,10 @@ struct ImportOptions {
   double crease_angle_degrees = 40.0;
   bool regenerate_normals = false;     // ignore the file's normals
   float weld_tolerance = 0.0f;         // absolute, in the file's units; 0 welds exact duplicates only
+  // Reverse faces wound inward, and normals pointing against the outward
+  // winding, where that is unambiguous (a closed, consistently wound mesh:
+  // models/mesh_sanity.h); the suite key `model = { file = ..., fix_winding = true }`.
+  bool fix_winding = false;
 };
 
 struct ImportReport {
@@ -27,11 +34,24 @@ struct ImportReport {
   std::size_t degenerate_triangles_dropped = 0;
   std::size_t vertices_welded = 0;
   bool normals_generated = false;
+  MeshSanity sanity;  // before fix_winding
+  WindingFix fix;
 };
 
 // Throws gooch::Error(ExitCode::input) naming the file: missing or
 // unreadable, a format assimp does not know, a file assimp cannot parse
-// (with assimp's reason), no triangles, or invalid data (see validate_mesh).
+// (with assimp's reason), a PLY whose body does not hold what its header
+// declares (ply_body_mismatch), no triangles, or invalid data (see
+// validate_mesh). What check_mesh_sanity finds becomes Mesh::warnings.
 Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options = {}, ImportReport* report = nullptr);
+
+// A PLY file's body against its header, before any importer trusts the
+// counts: an ASCII body must hold exactly the declared elements, property by
+// property (list properties by their own lengths); a binary one at least the
+// bytes they need. Returns what disagrees, naming the header's counts and
+// where the body ends or runs on ("" when they agree, and for anything that
+// is not a PLY header). Without it, assimp rendered a short ASCII body with
+// face indices read as vertices, and would allocate whatever a header claims.
+std::string ply_body_mismatch(std::string_view bytes);
 
 }  // namespace gooch::models

@@ -52,6 +52,9 @@ Run add_figures_command(CLI::App& app) {
         for (const std::string& name : row) {
           if (images.count(name)) continue;
           images[name] = renderer.render(*s.find(name));
+          for (const std::string& w : renderer.mesh(s.find(name)->model).warnings) {
+            std::printf("%s: warning: %s\n", name.c_str(), w.c_str());
+          }
           write_image(output_file(out / "cases", name, ".png").string(), images[name]);
         }
       }

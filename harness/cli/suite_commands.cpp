@@ -152,6 +152,7 @@ Run add_truth_command(CLI::App& app) {
     truth.cache_dir = truth_cache_folder(s, "truth");
     for (const suite::CaseSpec* c : suite::select_cases(s, o->run.case_glob)) {
       const models::Mesh mesh = runner::load_case_mesh(c->model);
+      for (const std::string& w : mesh.warnings) std::printf("%s: warning: %s\n", c->name.c_str(), w.c_str());
       std::optional<models::EdgeClassification> edges;
       if (runner::plan_case(*c).lines()) {
         models::EdgeOptions eo;

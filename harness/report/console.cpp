@@ -88,6 +88,7 @@ void ConsoleProgress::finish(const CaseResult& c) {
   clear();
   ++done_;
   std::fprintf(out_, "%s\n", case_line(c).c_str());
+  for (const std::string& w : c.warnings) std::fprintf(out_, "      warning: %s\n", w.c_str());
   std::fflush(out_);
 }
 

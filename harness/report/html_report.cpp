@@ -139,6 +139,11 @@ void case_section(Page& p, const CaseResult& c, int index) {
   p.text(c.id());
   p.close("h2");
   if (!c.message.empty()) p.element("p", c.message, {{"class", "message"}});
+  if (!c.warnings.empty()) {
+    p.open("ul", {{"class", "warnings"}});
+    for (const std::string& w : c.warnings) p.element("li", "warning: " + w);
+    p.close("ul");
+  }
 
   const std::string* reference = find_image(c, "reference");
   const std::string* actual = find_image(c, "actual");
@@ -270,6 +275,13 @@ std::string html_report(const RunResults& results, const HtmlReportOptions& opti
   }
   p.close("p");
   p.element("p", summary_line(counts) + " (worst: " + to_string(results.worst()) + ")", {{"class", "summary-line"}});
+  const auto warned = std::count_if(results.cases.begin(), results.cases.end(),
+                                    [](const CaseResult& c) { return !c.warnings.empty(); });
+  if (warned > 0) {
+    p.element("p", std::to_string(warned) + (warned == 1 ? " case carries" : " cases carry") +
+                       " warnings: see the case sections",
+              {{"class", "warnings"}});
+  }
   if (options.bench_plot) {
     p.open("p");
     p.element("a", "benchmark plot", {{"href", url_path(*options.bench_plot)}});

@@ -67,6 +67,7 @@ json to_json(const CaseResult& c) {
             {"images", c.images},         {"render_ms", number(c.render_ms)},
             {"compare_ms", number(c.compare_ms)}};
   if (c.metrics) j["metrics"] = to_json(*c.metrics);
+  j["warnings"] = c.warnings;
   return j;
 }
 
@@ -153,6 +154,22 @@ class Reader {
     return out;
   }
 
+  // An array of strings; empty when the key is absent (files written before it existed).
+  std::vector<std::string> string_list(const char* key) const {
+    std::vector<std::string> out;
+    if (!has(key)) return out;
+    const json& v = field(key);
+    if (!v.is_array()) fail(key, "an array of strings", v);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].is_string()) {
+        throw Error(ExitCode::input, source_ + ": " + path(key) + "[" + std::to_string(i) + "]: expected a string, got " +
+                                         describe(v[i]));
+      }
+      out.push_back(v[i].get<std::string>());
+    }
+    return out;
+  }
+
   std::pair<double, double> number_pair(const char* key) const {
     const json& v = field(key);
     if (!v.is_array() || v.size() != 2) fail(key, "an array of two numbers", v);
@@ -234,6 +251,7 @@ CaseResult case_from(const Reader& r, const std::string& source) {
   if (r.has("metrics")) c.metrics = metrics_from(r.object("metrics"));
   c.parameters = r.string_map("parameters");
   c.images = r.string_map("images");
+  c.warnings = r.string_list("warnings");
   c.render_ms = r.has("render_ms") ? r.number("render_ms") : 0.0;
   c.compare_ms = r.has("compare_ms") ? r.number("compare_ms") : 0.0;
   return c;

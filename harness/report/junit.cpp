@@ -73,6 +73,11 @@ void fill(pugi::xml_document& doc, const RunResults& results) {
       case Status::warn: tc.append_child("system-out").text() = ("warn: " + c.message + "\n" + details).c_str(); break;
       case Status::pass: break;
     }
+    if (!c.warnings.empty()) {
+      std::string text;
+      for (const std::string& w : c.warnings) text += "warning: " + w + "\n";
+      tc.append_child("system-err").text() = text.c_str();
+    }
   }
 }
 

@@ -37,6 +37,10 @@ struct CaseResult {
   std::map<std::string, std::string> images;      // role -> path relative to the report dir:
                                                   // "reference", "actual", "diff", "mask", "flip"
   double render_ms = 0, compare_ms = 0;
+  // What a user should know before trusting the result, whatever its status
+  // (e.g. the mesh's faces are wound inward: models/mesh_sanity.h). Every
+  // report shows them; they do not change the status.
+  std::vector<std::string> warnings;
 
   std::string id() const { return suite + "/" + name; }
   bool operator==(const CaseResult&) const = default;

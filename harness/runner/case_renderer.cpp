@@ -83,7 +83,11 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
 }
 
 models::Mesh load_case_mesh(const suite::ModelSpec& model) {
-  if (!model.file.empty()) return models::import_mesh(model.file);
+  if (!model.file.empty()) {
+    models::ImportOptions options;
+    options.fix_winding = model.fix_winding;
+    return models::import_mesh(model.file, options);
+  }
   return models::make_procedural(model.procedural, suite::procedural_params(model));
 }
 

@@ -250,6 +250,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
             it->value("inputs", "") == inputs && it->value("reference", "") == reference) {
           result.status = Status::unchanged;
           result.message = "inputs and reference unchanged since it last passed";
+          result.warnings = renderer.mesh(spec->model).warnings;
           collect();
           console.finish(result);
           run.cases.push_back(std::move(result));
@@ -273,6 +274,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
       continue;
     }
     result.render_ms = ms_since(t0);
+    result.warnings = renderer.mesh(spec->model).warnings;  // loaded (and cached) by the render
     collect();  // the previous case's comparison ran while this one rendered
     const suite::CaseSpec& c = *spec;
     switch (options.mode) {

@@ -23,6 +23,7 @@ struct ModelSpec {
   std::filesystem::path file;             // a mesh file (absolute), or empty
   int tessellation = 0;                   // 0: the model's default
   std::map<std::string, double> options;  // further numeric options of the procedural model
+  bool fix_winding = false;               // a mesh file: reverse faces wound inward (models/mesh_sanity.h)
   std::string describe() const;           // "procedural:teapot(tess=8)" or the file path
   template <typename F>
   void visit(F&& f) const {

@@ -269,6 +269,7 @@ void read_model(Reader& r, CaseSpec& c, const fs::path& dir, const LoadOptions& 
     const toml::node* at = m.raw().get("file");
     c.model.file = suite_path(m, at, "file", *file, dir, options);
     check_named_input(m, at, "file", c.model.file, kMaxMeshFileBytes, "mesh file", true);
+    if (auto b = m.boolean("fix_winding")) c.model.fix_winding = *b;
     m.finish();  // a mesh file takes no tessellation and no shape options
     return;
   }
@@ -556,7 +557,7 @@ models::ProceduralParams procedural_params(const ModelSpec& model) {
 }
 
 std::string ModelSpec::describe() const {
-  if (!file.empty()) return file.string();
+  if (!file.empty()) return file.string() + (fix_winding ? " (fix_winding)" : "");
   std::string s = "procedural:" + procedural;
   if (tessellation) s += "(tessellation=" + std::to_string(tessellation) + ")";
   for (const auto& [k, v] : options) s += " " + k + "=" + Reader::fmt(v);

@@ -1,6 +1,7 @@
 gooch_add_test_binary(models NO_GL NO_OIIO
   SOURCES
     mesh_test.cpp
+    mesh_sanity_test.cpp
     procedural_test.cpp
     mesh_import_test.cpp
     edge_extraction_test.cpp

@@ -138,7 +138,7 @@ TEST_F(MeshImport, BrokenFilesGiveAClearErrorAndNoCrash) {
   expect_input_error(dir / "absent.obj", "cannot read the mesh file: No such file or directory");
   expect_input_error(write("mesh.xyzzy", "v 0 0 0\n"), "unsupported mesh format");
   const std::string ply = ply_text(fixture());
-  expect_input_error(write("truncated.ply", ply.substr(0, ply.size() / 2)), "assimp");
+  expect_input_error(write("truncated.ply", ply.substr(0, ply.size() / 2)), "the PLY header declares 8 vertex and 12 face elements, but the body ends inside");
   // A binary STL header promising 1000 triangles, followed by none.
   std::string stl(80, 'x');
   const std::uint32_t count = 1000;
@@ -197,6 +197,80 @@ TEST_F(MeshImport, TruncatedPlyFaceIsAnErrorNotAnAbort) {
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0roperty2\n";
   expect_input_error(write("cut.ply", ply), "");
+}
+
+// A PLY body must hold what its header declares (checked before assimp,
+// which rendered a short body with face indices read as vertices).
+TEST_F(MeshImport, PlyHeaderCountsAgainstTheBodyNameTheCounts) {
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n";
+  EXPECT_EQ(ply_body_mismatch(header + body), "");
+  EXPECT_EQ(ply_body_mismatch(header + "0 0 0 1 0 0 0 1 0 1 1 0 3 0 1 2 3 1 3 2"), "");  // one line is fine too
+  // One vertex line missing.
+  EXPECT_EQ(ply_body_mismatch(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 1 3 2\n"),
+            "the PLY header declares 4 vertex and 2 face elements, but the body ends inside face 2 of 2 (line 15): "
+            "the file is truncated, or its header's counts are wrong");
+  // A face more than declared.
+  EXPECT_EQ(ply_body_mismatch(header + body + "3 0 2 3\n"),
+            "the PLY header declares 4 vertex and 2 face elements, but 4 more values follow the last of them (from line "
+            "16): its header's counts are wrong");
+  EXPECT_NE(ply_body_mismatch(header + "0 0 0\n1 0 0\n0 1 0\n1 1 0\nx 0 1 2\n3 1 3 2\n")
+                .find("line 14 gives 'x' where face 1 needs a list length"),
+            std::string::npos);
+  // Binary: a header claiming more than the file can hold is refused before
+  // assimp allocates for it.
+  const std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+                             "property float y\nproperty float z\nend_header\n" + std::string(36, '\0');
+  EXPECT_EQ(ply_body_mismatch(binary),
+            "the PLY header declares 4000000000 vertex elements, which need at least 44.7 GiB of binary data, but "
+            "the file holds 36 bytes after its header: the file is truncated, or its header's counts are wrong");
+  EXPECT_EQ(ply_body_mismatch("not a ply"), "");
+  // Through the importer: an input error naming the file and the counts.
+  expect_input_error(write("short.ply", header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 1 3 2\n"),
+                     "short.ply: the PLY header declares 4 vertex and 2 face elements");
+}
+
+TEST_F(MeshImport, CoordinatesThatOverflowSinglePrecisionAreNamedAsSuch) {
+  // Near 1e38 squared lengths overflow float: this used to read "every
+  // triangle has zero area".
+  expect_input_error(write("huge.obj", "v 0 0 0\nv 1e38 0 0\nv 0 1e38 0\nf 1 2 3\n"),
+                     "huge.obj: vertex 1 at (1e+38, 0, 0) has a coordinate beyond +-1e18: squared distances overflow "
+                     "single precision");
+  // Large but representable coordinates import (and normalise) as usual.
+  const Mesh m = import_mesh(write("big.obj", "v 0 0 0\nv 1e17 0 0\nv 0 1e17 0\nf 1 2 3\n"));
+  EXPECT_EQ(m.triangle_count(), 1u);
+  EXPECT_NEAR(m.bounds().size().x, 1.0f, 1e-6f);
+}
+
+TEST_F(MeshImport, WarningsTravelWithTheMeshAndFixWindingReversesInwardFaces) {
+  Mesh inward = fixture();
+  reverse_winding(inward);
+  const fs::path file = write("inward.obj", obj_text(inward));
+  ImportReport report;
+  const Mesh as_is = import_mesh(file, {}, &report);
+  EXPECT_TRUE(report.sanity.wound_inward());
+  ASSERT_EQ(as_is.warnings.size(), 1u);
+  EXPECT_NE(as_is.warnings[0].find("faces are wound inward"), std::string::npos) << as_is.warnings[0];
+  // Generated from the inward winding, the normals point inside: at the top
+  // face (z = max) the normal points down.
+  const auto top_normal_z = [](const Mesh& m) {
+    float z = 0.0f;
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+      if (m.positions[i].z > m.bounds().max.z - 1e-6f && std::abs(m.normals[i].z) > 0.9f) z = m.normals[i].z;
+    }
+    return z;
+  };
+  EXPECT_LT(top_normal_z(as_is), 0.0f);
+  ImportOptions fix;
+  fix.fix_winding = true;
+  const Mesh fixed = import_mesh(file, fix, &report);
+  EXPECT_TRUE(report.fix.faces_reversed);
+  EXPECT_GT(top_normal_z(fixed), 0.0f);
+  ASSERT_EQ(fixed.warnings.size(), 1u);
+  EXPECT_NE(fixed.warnings[0].find("reversed, as fix_winding asks"), std::string::npos);
+  // A sound file has no warnings.
+  EXPECT_TRUE(import_mesh(write("outward.obj", obj_text(fixture()))).warnings.empty());
 }
 
 TEST_F(MeshImport, InvalidIndicesAreNamed) {

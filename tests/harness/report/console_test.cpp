@@ -44,6 +44,23 @@ std::string captured(bool terminal) {
   return out;
 }
 
+TEST(Console, WarningsFollowTheirCaseLine) {
+  std::FILE* f = std::tmpfile();
+  {
+    ConsoleProgress progress(f, 1, false);
+    progress.finish(testing::sample_run().cases[0]);
+  }
+  std::rewind(f);
+  std::string out;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, f)) out += buf;
+  std::fclose(f);
+  EXPECT_NE(out.find("PASS  paper/sphere-gooch"), std::string::npos) << out;
+  EXPECT_NE(out.find("\n      warning: faces are wound <inward> & \"odd\"\n      warning: 2 edges have more than two faces\n"),
+            std::string::npos)
+      << out;
+}
+
 TEST(Console, ProgressOnlyOnATerminal) {
   std::FILE* file = std::tmpfile();
   EXPECT_FALSE(ConsoleProgress(file, 1).terminal());  // a file is not a terminal

@@ -116,6 +116,18 @@ TEST_F(HtmlReport, FailuresFirstAndSummaryCounts) {
   EXPECT_TRUE(doc.select_node("//p[@class='summary']/span[@class='s-error' and text()='1 error']"));
 }
 
+TEST_F(HtmlReport, WarningsAreListedInTheirCaseAndCountedAtTheTop) {
+  const std::string html = html_report(run, {}, dir.string());
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(html.c_str()));
+  const pugi::xpath_node_set items = doc.select_nodes("//section[h2[text()='paper/sphere-gooch']]/ul[@class='warnings']/li");
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(std::string(items[0].node().text().get()), "warning: faces are wound <inward> & \"odd\"");
+  EXPECT_EQ(html.find("<inward>"), std::string::npos);  // escaped in the markup
+  EXPECT_EQ(doc.select_nodes("//ul[@class='warnings']").size(), 1u);  // only the case that has them
+  EXPECT_TRUE(doc.select_node("//p[@class='warnings' and text()='1 case carries warnings: see the case sections']"));
+}
+
 TEST(HtmlEscape, AllFiveCharacters) {
   EXPECT_EQ(escape_html("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&#39;");
   EXPECT_EQ(url_path("images/a b#1.png"), "images/a%20b%231.png");

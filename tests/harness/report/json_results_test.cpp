@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "harness/core/error.h"
 #include "tests/harness/report/sample_results.h"
@@ -24,6 +25,7 @@ TEST(JsonResults, RoundTripIsExact) {
   ASSERT_TRUE(back.cases[1].metrics);
   EXPECT_TRUE(std::isinf(back.cases[1].metrics->psnr));
   EXPECT_EQ(back.cases[0].metrics->rms, 0.1 / 3.0);
+  EXPECT_EQ(back.cases[0].warnings.size(), 2u);  // equal above, and not vacuously
 }
 
 TEST(JsonResults, RoundTripThroughAFile) {
@@ -58,6 +60,20 @@ TEST(JsonResults, MalformedInputNamesFileAndField) {
       << error_of(bad_metric);
   EXPECT_NE(error_of(R"({"version": 99, "cases": []})").find("version"), std::string::npos);
   EXPECT_THROW(read_results("/nonexistent/results.json"), Error);
+}
+
+TEST(JsonResults, WarningsAreAnArrayOfStringsAndOptional) {
+  const nlohmann::json j = nlohmann::json::parse(results_to_json(sample_run()));
+  EXPECT_EQ(j["cases"][0]["warnings"][0], "faces are wound <inward> & \"odd\"");
+  EXPECT_TRUE(j["cases"][1]["warnings"].is_array());
+  EXPECT_TRUE(j["cases"][1]["warnings"].empty());
+  // Files written before warnings existed read with none; a wrong type is named.
+  EXPECT_TRUE(results_from_json(R"({"cases": [{"suite": "s", "name": "a", "status": "pass"}]})", "old.json")
+                  .cases[0]
+                  .warnings.empty());
+  EXPECT_NE(error_of(R"({"cases": [{"suite": "s", "name": "a", "status": "pass", "warnings": [1]}]})")
+                .find("shard2.json: cases[0].warnings[0]: expected a string"),
+            std::string::npos);
 }
 
 TEST(JsonResults, MergeSortsCasesAndKeepsAgreeingFields) {

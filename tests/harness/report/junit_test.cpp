@@ -44,6 +44,14 @@ TEST(Junit, ParsesAndCountsMatch) {
   EXPECT_EQ(std::string(torus.child("failure").attribute("message").value()), run.cases[2].message);
   EXPECT_DOUBLE_EQ(torus.attribute("time").as_double(), (12.25 + 0.5) / 1000.0);
   EXPECT_EQ(std::string(torus.attribute("classname").value()), "paper");
+
+  // A passing case's warnings are its system-err, one line each; cases
+  // without warnings have none.
+  const pugi::xml_node sphere = suite.find_child_by_attribute("testcase", "name", "sphere-gooch");
+  ASSERT_TRUE(sphere);
+  EXPECT_EQ(std::string(sphere.child("system-err").text().get()),
+            "warning: faces are wound <inward> & \"odd\"\nwarning: 2 edges have more than two faces\n");
+  EXPECT_FALSE(torus.child("system-err"));
 }
 
 }  // namespace

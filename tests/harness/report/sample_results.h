@@ -50,6 +50,8 @@ inline RunResults sample_run() {
   pass.tolerance.flip_percentile = std::pair{99.0, 0.5};
   pass.images = {{"reference", "images/sphere-gooch.reference.png"}, {"actual", "images/sphere-gooch.actual.png"},
                  {"diff", "images/sphere-gooch.diff.png"}};
+  // Warnings ride on any status, with markup to escape.
+  pass.warnings = {"faces are wound <inward> & \"odd\"", "2 edges have more than two faces"};
 
   CaseResult identical = sample_case("cube-lambert", Status::pass);
   CompareResults same;

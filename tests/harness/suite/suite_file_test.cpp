@@ -326,6 +326,13 @@ TEST(SuiteFile, AMeshFileTakesNoTessellationOrShapeOptions) {
     EXPECT_NE(std::string(e.what()).find(":3:42: case 'c': model: unknown key 'tessellation'"), std::string::npos)
         << e.what();
   }
+  // fix_winding belongs to mesh files; it is part of the model's identity (the mesh cache key).
+  const Suite s = parse_suite(with_case("{ file = \"m.obj\", fix_winding = true }", "{ model = \"lambert\" }"),
+                              dir / "suite.toml");
+  EXPECT_TRUE(s.cases[0].model.fix_winding);
+  EXPECT_NE(s.cases[0].model.describe().find("fix_winding"), std::string::npos);
+  const std::string e = error_of(with_case("{ procedural = \"cube\", fix_winding = true }", "{ model = \"lambert\" }"));
+  EXPECT_NE(e.find("fix_winding: not an option of 'cube'"), std::string::npos) << e;
   fs::remove_all(dir);
 }
 
