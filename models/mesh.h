@@ -48,6 +48,7 @@ struct Mesh {
     f("normals", normals);
     f("indices", indices);
     f("source_transform", source_transform);
+    f("warnings", warnings);
   }
 };
 

@@ -31,6 +31,7 @@ struct ModelSpec {
     f("file", file);
     f("tessellation", tessellation);
     f("options", options);
+    f("fix_winding", fix_winding);
   }
 };
 

@@ -22,8 +22,8 @@ TEST(CaseFields, VisitNamesEveryFieldOfEveryCaseStruct) {
   }
   {
     const ModelSpec s;
-    [[maybe_unused]] const auto& [procedural, file, tessellation, options] = s;
-    EXPECT_EQ(visited_field_count(s), 4);
+    [[maybe_unused]] const auto& [procedural, file, tessellation, options, fix_winding] = s;
+    EXPECT_EQ(visited_field_count(s), 5);
   }
   {
     const TransformSpec s;
