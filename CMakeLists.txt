@@ -24,6 +24,7 @@ find_package(glm REQUIRED)
 # pkg-config rather than find_package: Debian 12's OpenImageIO CMake config
 # names /usr/include/opencv4, which exists only with libopencv-dev installed.
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(spng REQUIRED IMPORTED_TARGET spng)   # PNG without OpenImageIO (harness/image_io/png_codec.h)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(assimp REQUIRED)
@@ -41,7 +42,7 @@ include(GoochLayers)
 gooch_layer(core     harness/core      GL_FREE OIIO_FREE)  # errors and exit codes, case status, files, threads
 gooch_layer(image    harness/image     GL_FREE OIIO_FREE)  # images in memory, no I/O
 gooch_layer(compare  harness/compare   GL_FREE OIIO_FREE  USES image core)  # metrics, the pass rule, FLIP
-gooch_layer(image_io harness/image_io  GL_FREE            USES image core)  # image files (OpenImageIO, as a module)
+gooch_layer(image_io harness/image_io  GL_FREE            USES image core)  # image files: PNG (libspng), the rest through OpenImageIO as a module
 gooch_layer(lighting lighting          GL_FREE OIIO_FREE  USES core)        # the paper's models, CPU twins of the GLSL
 gooch_layer(models   models            GL_FREE OIIO_FREE  USES core)        # meshes, import, edges
 gooch_layer(scene    harness/scene     GL_FREE OIIO_FREE  USES models lighting core)  # camera, target and colour formats

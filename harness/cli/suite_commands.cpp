@@ -53,6 +53,15 @@ void apply_shard(const SuiteOptions& o, runner::RunOptions& run) {
   run.shard_count = shard->count;
 }
 
+// Whether a run reads or writes an image that is not a PNG.
+bool needs_image_backend(const suite::Suite& s, bool against_truth) {
+  if (against_truth) return true;
+  for (const suite::CaseSpec& c : s.cases) {
+    if (c.reference.extension() != ".png") return true;
+  }
+  return false;
+}
+
 int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
   const suite::Suite s = suite::load_suite(o.suite, o.load);
   runner::RunOptions run = o.run;
@@ -62,10 +71,12 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
   // the others only into their output folder, never the suite's.
   if (mode != runner::Mode::bless) run.out_dir = output_folder(s, o.out, what);
   auto ctx = gl::create_context(o.context);
-  // OpenImageIO loads on a worker while the first cases render (after the
-  // context: both would hold the dynamic loader's lock), unless an
-  // incremental check may need no image at all.
-  if (!run.incremental) preload_image_backend();
+  // PNG needs no OpenImageIO (image_io.h). When the run will need it (EXR
+  // of the ground truth's cache, references in other formats), it loads on
+  // a worker while the first cases render (after the context: both would
+  // hold the dynamic loader's lock), unless an incremental check may need no
+  // image at all.
+  if (!run.incremental && needs_image_backend(s, o.against == "truth")) preload_image_backend();
   runner::GlCaseRenderer renderer(*ctx);
   runner::ReferenceSource references = runner::stored_references();
   if (o.against == "truth") {

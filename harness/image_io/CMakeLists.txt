@@ -1,9 +1,10 @@
-# Image files (image_io.h). OpenImageIO is linked only into the module
-# libgooch_oiio.so, which image_io.cpp opens on first use: see
+# Image files (image_io.h): PNG through libspng (png_codec.h), linked
+# directly; every other format through OpenImageIO, linked only into the
+# module libgooch_oiio.so, which image_io.cpp opens on first use: see
 # image_backend.h for why (0.35 s of start-up otherwise).
-add_library(gooch_image_io STATIC image_io.cpp)
+add_library(gooch_image_io STATIC image_io.cpp png_codec.cpp)
 gooch_target_defaults(gooch_image_io)
-target_link_libraries(gooch_image_io PUBLIC gooch_image gooch_core PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
+target_link_libraries(gooch_image_io PUBLIC gooch_image gooch_core PRIVATE PkgConfig::spng ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(gooch_image_io PRIVATE GOOCH_MODULE_DIR="${PROJECT_BINARY_DIR}")
 
 add_library(gooch_oiio MODULE oiio_module.cpp ../image/image.cpp ../core/error.cpp)

@@ -3,11 +3,13 @@
 // costs a process about 0.35 s before main() (it pulls in about 260 shared
 // libraries; measured here: an empty program linked with it takes 0.35 s,
 // without it 0.01 s). So OpenImageIO lives in one module, libgooch_oiio.so,
-// that image_io.cpp opens with dlopen the first time an image is read or
-// written: commands that touch no image (`gooch info`, an incremental check
-// with nothing to do) never pay, and a check starts loading it on a worker
+// that image_io.cpp opens with dlopen the first time an image other than a
+// PNG is read or written (PNG goes through libspng, png_codec.h), or text is
+// drawn: commands that touch no such image (`gooch info`, `gooch compare` on
+// PNGs, an incremental check with nothing to do) never pay, and a check starts loading it on a worker
 // thread while the GL context comes up (preload_image_backend).
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -32,8 +34,9 @@ struct ImageBackend {
   // path also names the image in messages.
   std::vector<unsigned char> (*encode_float)(const std::string& path, const ImageF& image, const WriteOptions& options);
   std::vector<unsigned char> (*encode_8bit)(const std::string& path, const Image8& image, const WriteOptions& options);
-  // `bytes` is the whole file that `path` names.
-  ImageF (*decode)(const std::string& path, const std::string& bytes);
+  // `bytes` is the whole file that `path` names; alpha is left as stored
+  // (no association); an image over `max_pixels` is refused from its header.
+  ImageF (*decode)(const std::string& path, const std::string& bytes, std::uint64_t max_pixels, ImageFileInfo* info);
   std::map<std::string, std::string> (*decode_metadata)(const std::string& path, const std::string& bytes);
   // Draws `text` into `image` (RGBA float) with its baseline at (x, y).
   void (*draw_text)(ImageF& image, int x, int y, const std::string& text, int font_px, const std::string& font_file,
@@ -54,4 +57,4 @@ void preload_image_backend();
 }  // namespace gooch
 
 // The module exports this one symbol.
-extern "C" const gooch::ImageBackend* gooch_image_backend_v2();
+extern "C" const gooch::ImageBackend* gooch_image_backend_v3();

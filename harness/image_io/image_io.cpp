@@ -1,8 +1,9 @@
-// image_io.h through the OpenImageIO module (image_backend.h), opened with
-// dlopen on first use.
+// image_io.h: PNG through libspng (png_codec.h), everything else through the
+// OpenImageIO module (image_backend.h), opened with dlopen on first use.
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -11,6 +12,7 @@
 #include "harness/core/error.h"
 #include "harness/core/files.h"
 #include "harness/image_io/image_backend.h"
+#include "harness/image_io/png_codec.h"
 
 namespace gooch {
 
@@ -40,9 +42,9 @@ const ImageBackend* load_backend(std::string& why) {
       continue;
     }
     using Entry = const ImageBackend* (*)();
-    auto entry = reinterpret_cast<Entry>(dlsym(handle, "gooch_image_backend_v2"));
+    auto entry = reinterpret_cast<Entry>(dlsym(handle, "gooch_image_backend_v3"));
     if (!entry) {
-      why += "\n  " + c.string() + ": no gooch_image_backend_v2";
+      why += "\n  " + c.string() + ": no gooch_image_backend_v3";
       continue;
     }
     return entry();
@@ -82,22 +84,52 @@ void preload_image_backend() {
   }).detach();
 }
 
-void write_image(const std::string& path, const ImageF& image, const WriteOptions& options) {
-  const std::vector<unsigned char> bytes = image_backend().encode_float(path, image, options);
+namespace {
+
+bool png_path(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  return ext == ".png";
+}
+
+void write_bytes(const std::string& path, const std::vector<unsigned char>& bytes) {
   write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+}  // namespace
+
+void write_image(const std::string& path, const ImageF& image, const WriteOptions& options) {
+  write_bytes(path, png_path(path) ? png::encode(path, image, options)
+                                   : image_backend().encode_float(path, image, options));
 }
 
 void write_image(const std::string& path, const Image8& image, const WriteOptions& options) {
-  const std::vector<unsigned char> bytes = image_backend().encode_8bit(path, image, options);
-  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  write_bytes(path, png_path(path) ? png::encode(path, image, options)
+                                   : image_backend().encode_8bit(path, image, options));
 }
 
-ImageF read_image(const std::string& path) {
-  return image_backend().decode(path, read_input_file(path, kMaxImageFileBytes, "image"));
+ImageF read_image(const std::string& path, ImageFileInfo* info) {
+  const std::string bytes = read_input_file(path, kMaxImageFileBytes, "image");
+  if (!png::is_png(bytes)) return image_backend().decode(path, bytes, kMaxImagePixels, info);
+  png::PngInfo header;
+  ImageF image = png::decode(path, bytes, kMaxImagePixels, &header);
+  if (info) {
+    info->format = "png";
+    info->width = header.width;
+    info->height = header.height;
+    info->channels = header.channels;
+    info->has_alpha = header.has_alpha;
+    info->sample_type = std::to_string(header.bit_depth) + "-bit" + (header.color_type == 3 ? " palette" : "");
+    info->notes.clear();
+    for (const std::string& chunk : header.colour_chunks) info->notes.push_back(chunk + " chunk not applied");
+  }
+  return image;
 }
 
 std::map<std::string, std::string> read_image_metadata(const std::string& path) {
-  return image_backend().decode_metadata(path, read_input_file(path, kMaxImageFileBytes, "image"));
+  const std::string bytes = read_input_file(path, kMaxImageFileBytes, "image");
+  if (png::is_png(bytes)) return png::decode_text(path, bytes);
+  return image_backend().decode_metadata(path, bytes);
 }
 
 }  // namespace gooch

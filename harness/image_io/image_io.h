@@ -1,15 +1,34 @@
 #pragma once
-// Image files through OpenImageIO: PNG (8 or 16 bit), EXR (half or float),
-// TIFF. The format follows the file's extension. Errors throw gooch::Error
-// naming the file and OpenImageIO's reason (ExitCode::input when reading,
+// Image files: PNG (8 or 16 bit) through libspng (png_codec.h), without
+// OpenImageIO; every other format (EXR half or float, TIFF, JPEG, ...)
+// through OpenImageIO, loaded as a module on first use (image_backend.h).
+// Writing, the format follows the file's extension; reading, the file's
+// content (a PNG signature), else its extension. Errors throw gooch::Error
+// naming the file and the library's reason (ExitCode::input when reading,
 // ExitCode::output when writing).
+//
+// Values are the file's, unchanged: no transfer function is applied (a PNG's
+// gAMA, sRGB or iCCP chunk is reported, not applied: png_codec.h), and alpha
+// is straight (unassociated) end to end. Colour is never multiplied or
+// divided by alpha on reading or writing, in any format (OpenImageIO's PNG
+// and TIFF code would associate it on reading and dissociate it on writing;
+// gooch asks it not to), so a pixel written is the pixel read back: a render
+// with a transparent or half-transparent coloured background blesses and
+// checks exactly. EXR, whose convention is premultiplied colour, stores the
+// values gooch gives it as they are.
 
+#include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "harness/image/image.h"
 
 namespace gooch {
+
+// The largest image gooch decodes, in pixels (16384 x 16384): checked from
+// the header, before memory for the pixels is allocated.
+inline constexpr std::uint64_t kMaxImagePixels = std::uint64_t(1) << 28;
 
 enum class PixelDepth { u8, u16, f16, f32 };
 
@@ -26,11 +45,23 @@ struct WriteOptions {
 void write_image(const std::string& path, const ImageF& image, const WriteOptions& options = {});
 void write_image(const std::string& path, const Image8& image, const WriteOptions& options = {});
 
-// Reads any format OpenImageIO knows; values as float, RGBA (a missing alpha
-// becomes 1, grey becomes RGB). The file is read by read_input_file
-// (harness/core/files.h: a regular file of at most kMaxImageFileBytes,
-// opened without blocking) and decoded from memory.
-ImageF read_image(const std::string& path);
+// What a file holds, as its header says.
+struct ImageFileInfo {
+  std::string format;        // "png", or OpenImageIO's format name ("openexr", "tiff", "jpeg", ...)
+  int width = 0, height = 0;
+  int channels = 0;          // in the file: 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA (a PNG's tRNS counts as alpha)
+  bool has_alpha = false;
+  std::string sample_type;   // "8-bit", "16-bit", "half", "float", ... (a palette PNG: "8-bit palette")
+  std::vector<std::string> notes;  // what was read but not applied ("gAMA chunk ignored")
+};
+
+// Reads PNG (directly) and any format OpenImageIO knows (through the
+// module); values as float, RGBA (a missing alpha becomes 1, grey is copied
+// to R, G and B). The file is read by read_input_file (harness/core/files.h:
+// a regular file of at most kMaxImageFileBytes, opened without blocking) and
+// decoded from those bytes; an image over kMaxImagePixels is refused from its
+// header. `info`, when given, receives what the file holds.
+ImageF read_image(const std::string& path, ImageFileInfo* info = nullptr);
 // The string metadata of a file (e.g. "gooch:colour").
 std::map<std::string, std::string> read_image_metadata(const std::string& path);
 

@@ -56,6 +56,9 @@ std::vector<unsigned char> encode_pixels(const std::string& path, int width, int
     file_type = OIIO::TypeDesc::UINT16;
   }
   OIIO::ImageSpec spec(width, height, channels, file_type);
+  // The values are straight (unassociated) alpha: say so, so that TIFF tags
+  // them as unassociated and no writer divides colour by alpha.
+  spec.attribute("oiio:UnassociatedAlpha", 1);
   spec.attribute("png:compressionLevel", options.png_compression);
   spec.attribute("Software", "gooch " GOOCH_VERSION);
   for (const auto& [key, value] : options.metadata) spec.attribute(key, value);
@@ -94,7 +97,16 @@ std::vector<unsigned char> module_encode_8bit(const std::string& path, const Ima
 // format follows the name's extension, else the content.
 std::unique_ptr<OIIO::ImageInput> open_bytes(const std::string& path, const std::string& bytes,
                                              OIIO::Filesystem::IOMemReader& memory) {
-  auto in = OIIO::ImageInput::open(path, nullptr, &memory);
+  // Straight alpha as stored: without this hint OpenImageIO multiplies the
+  // colour of unassociated-alpha files (PNG, TIFF with unassociated extra
+  // samples) by alpha on reading.
+  // With a configuration, OpenImageIO's readers take the I/O proxy from it
+  // (their open(name, spec, config) replaces the one given to create).
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  OIIO::Filesystem::IOProxy* proxy = &memory;
+  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  auto in = OIIO::ImageInput::open(path, &config, &memory);
   if (!in) {
     std::string why = OIIO::geterror();
     if (why.empty()) why = bytes.empty() ? "the file is empty" : "not an image format OpenImageIO reads";
@@ -103,14 +115,36 @@ std::unique_ptr<OIIO::ImageInput> open_bytes(const std::string& path, const std:
   return in;
 }
 
-ImageF module_decode(const std::string& path, const std::string& bytes) {
+std::string sample_type_name(OIIO::TypeDesc t) {
+  switch (t.basetype) {
+    case OIIO::TypeDesc::UINT8: return "8-bit";
+    case OIIO::TypeDesc::UINT16: return "16-bit";
+    case OIIO::TypeDesc::UINT32: return "32-bit integer";
+    case OIIO::TypeDesc::HALF: return "half";
+    case OIIO::TypeDesc::FLOAT: return "float";
+    case OIIO::TypeDesc::DOUBLE: return "double";
+    default: return t.c_str();
+  }
+}
+
+ImageF module_decode(const std::string& path, const std::string& bytes, std::uint64_t max_pixels,
+                     ImageFileInfo* info) {
   OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
   auto in = open_bytes(path, bytes, memory);
   const OIIO::ImageSpec& spec = in->spec();
   const int w = spec.width, h = spec.height, c = spec.nchannels;
-  if (w <= 0 || h <= 0 || c <= 0 || std::int64_t(w) * h > (std::int64_t(1) << 28)) {
+  if (w <= 0 || h <= 0 || c <= 0 || c > 64 || std::uint64_t(w) * std::uint64_t(h) > max_pixels) {
     throw Error(ExitCode::input, path + ": unsupported image size " + std::to_string(w) + "x" + std::to_string(h) +
-                                     "x" + std::to_string(c));
+                                     "x" + std::to_string(c) + " (at most " + std::to_string(max_pixels) +
+                                     " pixels)");
+  }
+  if (info) {
+    info->format = in->format_name();
+    info->width = w;
+    info->height = h;
+    info->channels = c;
+    info->has_alpha = spec.alpha_channel >= 0 || c == 2 || c >= 4;
+    info->sample_type = sample_type_name(spec.format);
   }
   std::vector<float> raw(std::size_t(w) * std::size_t(h) * std::size_t(c));
   if (!in->read_image(0, 0, 0, c, OIIO::TypeDesc::FLOAT, raw.data())) {
@@ -173,7 +207,7 @@ TextBox module_measure_text(const std::string& text, int font_px, const std::str
 
 }  // namespace gooch
 
-extern "C" __attribute__((visibility("default"))) const gooch::ImageBackend* gooch_image_backend_v2() {
+extern "C" __attribute__((visibility("default"))) const gooch::ImageBackend* gooch_image_backend_v3() {
   static const gooch::ImageBackend backend{&gooch::module_encode_float, &gooch::module_encode_8bit,
                                            &gooch::module_decode, &gooch::module_decode_metadata,
                                            &gooch::module_draw_text, &gooch::module_measure_text};
