@@ -1,6 +1,8 @@
 // libFuzzer target: the image loader (harness/image_io/image_io.h) through a
 // temporary file, since read_image takes a path and OpenImageIO picks the
-// reader by extension. The first byte chooses PNG, EXR or TIFF.
+// reader by extension. The first byte chooses PNG, EXR or TIFF; a PNG (by
+// its signature, whatever the extension) goes through libspng
+// (png_codec.h), pixels and text chunks both.
 // Rejections must be gooch::Error; anything else is a bug.
 #include <unistd.h>
 
@@ -21,6 +23,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     (void)gooch::read_image(file.path());
   } catch (const gooch::Error&) {
+  }
+  if (size > 8 && data[1] == 0x89) {
+    try {
+      (void)gooch::read_image_metadata(file.path());
+    } catch (const gooch::Error&) {
+    }
   }
   return 0;
 }
