@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 #include <type_traits>
 
+#include "harness/compare/tolerance_fields.h"
 #include "harness/core/error.h"
 #include "harness/core/files.h"
 #include "harness/core/paths.h"
@@ -391,21 +392,29 @@ void read_edges(Reader& r, CaseSpec& c) {
   e.finish();
 }
 
+// Every field through compare::tolerance_fields(), the list `gooch compare`'s
+// options come from too, so the two cannot drift.
 void read_tolerance(Reader& r, const char* key, compare::Tolerance& tol) {
   const toml::table* t = r.table(key);
   if (!t) return;
   Reader e(*t, r.file(), r.where() + ": " + key);
-  if (auto v = e.number("threshold", 0.0, 1.0)) tol.threshold = *v;
-  if (auto v = e.number("max_fraction", 0.0, 1.0)) tol.max_fraction = *v;
-  if (auto v = e.number("hard_max", 0.0, 1.0)) tol.hard_max = *v;
-  if (auto v = e.integer("shift_radius", 0, 8)) tol.shift_radius = *v;
-  if (auto v = e.number("warn_fraction", 0.0, 1.0)) tol.warn_fraction = *v;
-  if (auto v = e.number("flip_mean", 0.0, 1.0)) tol.flip_mean = *v;
-  if (auto v = e.numbers("flip_percentile", 2, 0.0, 100.0)) {
-    if ((*v)[0] <= 0.0 || (*v)[0] >= 100.0 || (*v)[1] > 1.0) {
-      e.fail(t->get("flip_percentile"), "flip_percentile", "expected [p, max] with 0 < p < 100 and max in [0, 1]");
+  using Kind = compare::ToleranceField::Kind;
+  for (const compare::ToleranceField& f : compare::tolerance_fields()) {
+    switch (f.kind) {
+      case Kind::number:
+        if (auto v = e.number(f.name, f.lo, f.hi)) f.set(tol, *v, 0);
+        break;
+      case Kind::integer:
+        if (auto v = e.integer(f.name, int(f.lo), int(f.hi))) f.set(tol, *v, 0);
+        break;
+      case Kind::percentile:
+        if (auto v = e.numbers(f.name, 2, 0.0, 100.0)) {
+          const std::string why = f.check((*v)[0], (*v)[1]);
+          if (!why.empty()) e.fail(t->get(f.name), f.name, why);
+          f.set(tol, (*v)[0], (*v)[1]);
+        }
+        break;
     }
-    tol.flip_percentile = std::pair((*v)[0], (*v)[1]);
   }
   e.finish();
 }

@@ -11,6 +11,7 @@
 
 #include "harness/core/error.h"
 #include "harness/suite/suite_file.h"
+#include "harness/compare/tolerance_fields.h"
 #include "lighting/models.h"
 #include "models/procedural.h"
 
@@ -446,6 +447,7 @@ TEST(SuiteFormatDoc, RangeTablesAreTheDeclaredOnes) {
   const std::pair<std::string, std::string> blocks[] = {
       {"lighting::parameter_table_markdown", lighting::parameter_table_markdown()},
       {"models::procedural_table_markdown", models::procedural_table_markdown()},
+      {"compare::tolerance_table_markdown", compare::tolerance_table_markdown()},
   };
   const char* update = std::getenv("GOOCH_UPDATE_DOCS");
   for (const auto& [name, expected] : blocks) {
