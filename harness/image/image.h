@@ -9,16 +9,49 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <vector>
 
 namespace gooch {
+
+// Pixel storage. Buffers of a megabyte or more are backed by transparent
+// huge pages where the kernel offers them on request (THP "madvise" mode,
+// Debian's default): a fresh buffer otherwise costs a page fault every 4 KiB
+// on its first write, and a 1024x1024 FLIP comparison, which fills about
+// 120 MB of fresh planes, spent 40% of its time in them (29.7k faults; 3.6k
+// with huge pages, and half the CPU time; measured with perf stat).
+// Smaller buffers come from operator new as usual.
+namespace detail {
+void* allocate_pixels(std::size_t bytes);
+void free_pixels(void* p, std::size_t bytes) noexcept;
+}  // namespace detail
+
+template <typename T>
+struct PixelAllocator {
+  using value_type = T;
+  PixelAllocator() = default;
+  template <typename U>
+  PixelAllocator(const PixelAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_alloc();
+    return static_cast<T*>(detail::allocate_pixels(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) noexcept { detail::free_pixels(p, n * sizeof(T)); }
+  template <typename U>
+  bool operator==(const PixelAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+
+template <typename T>
+using PixelVector = std::vector<T, PixelAllocator<T>>;
 
 template <typename T>
 struct ImageT {
   int width = 0;
   int height = 0;
   int channels = 4;
-  std::vector<T> pixels;  // width * height * channels values
+  PixelVector<T> pixels;  // width * height * channels values
 
   ImageT() = default;
   ImageT(int w, int h, int c = 4, T fill = T{})

@@ -78,11 +78,11 @@ PngInfo info_of(spng_ctx* ctx, const spng_ihdr& ihdr) {
 std::string size_text(std::uint64_t w, std::uint64_t h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 // The decoded bytes in `format` (SPNG_FMT_RGBA8 or SPNG_FMT_RGBA16, host-endian).
-std::vector<unsigned char> decode_to(const std::string& path, spng_ctx* ctx, int format) {
+PixelVector<unsigned char> decode_to(const std::string& path, spng_ctx* ctx, int format) {
   std::size_t size = 0;
   int err = spng_decoded_image_size(ctx, format, &size);
   if (err != 0) fail(ExitCode::input, path, "cannot decode", err);
-  std::vector<unsigned char> out(size);
+  PixelVector<unsigned char> out(size);
   // SPNG_DECODE_TRNS: the tRNS chunk becomes the alpha it defines, for
   // grey and RGB images too (palette entries always carry theirs).
   err = spng_decode_image(ctx, out.data(), out.size(), format, SPNG_DECODE_TRNS);
@@ -173,14 +173,14 @@ ImageF decode(const std::string& path, std::string_view bytes, std::uint64_t max
   const std::size_t pixels = std::size_t(ihdr.width) * std::size_t(ihdr.height);
   ImageF out(int(ihdr.width), int(ihdr.height), 4);
   if (ihdr.bit_depth == 16) {
-    const std::vector<unsigned char> raw = decode_to(path, ctx.get(), SPNG_FMT_RGBA16);
+    const PixelVector<unsigned char> raw = decode_to(path, ctx.get(), SPNG_FMT_RGBA16);
     for (std::size_t i = 0; i < pixels * 4; ++i) {
       std::uint16_t v;
       std::memcpy(&v, raw.data() + 2 * i, 2);
       out.pixels[i] = float(v) / 65535.0f;
     }
   } else {
-    const std::vector<unsigned char> raw = decode_to(path, ctx.get(), SPNG_FMT_RGBA8);
+    const PixelVector<unsigned char> raw = decode_to(path, ctx.get(), SPNG_FMT_RGBA8);
     // v/255 as a table: the same values as to_float (harness/image/image.h).
     float table[256];
     for (int v = 0; v < 256; ++v) table[v] = float(v) / 255.0f;
