@@ -43,6 +43,7 @@ Run add_report_command(CLI::App& app);
 Run add_stress_command(CLI::App& app);
 Run add_truth_command(CLI::App& app);
 Run add_bench_command(CLI::App& app);
+Run add_compare_command(CLI::App& app);
 
 // The exit-code table printed in --help's footer.
 std::string exit_code_help();

@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
   add(&cli::add_render_command, "render", "Render every case of a suite to an image");
   add(&cli::add_check_command, "check", "Render every case and compare it with its reference; write reports");
   add(&cli::add_bless_command, "bless", "Write reference images of new and failing cases (all with --all), atomically");
+  add(&cli::add_compare_command, "compare",
+      "Compare two images (PNG, EXR, TIFF, ...) by a suite's pass rule: exit 0 pass, 1 warn, 2 fail, 6 unreadable "
+      "or sizes differ");
   add(&cli::add_truth_command, "truth", "Write the double-precision ground truth of each case (EXR), without GL");
   add(&cli::add_bench_command, "bench", "Time each quality knob of the cases against floors and the ground truth; plot");
   add(&cli::add_report_command, "report", "Work with results files (merge shards)");

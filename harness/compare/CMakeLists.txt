@@ -5,7 +5,7 @@
 # (its own Verdict; misuse throws std::invalid_argument), so that it can be
 # built, tested and used without GL or OpenImageIO (the CTest test
 # layering.compare-alone builds it so).
-add_library(gooch_compare STATIC image_compare.cpp flip.cpp line_coverage.cpp tolerance_fields.cpp)
+add_library(gooch_compare STATIC image_compare.cpp flip.cpp line_coverage.cpp tolerance_fields.cpp summary.cpp)
 gooch_target_defaults(gooch_compare)
 target_link_libraries(gooch_compare PUBLIC gooch_image PRIVATE gooch_core glm::glm Threads::Threads)
 # `#pragma omp simd` reductions let the comparison loops vectorise without

@@ -48,7 +48,7 @@ struct ColourSpace {
 
 struct Plane {
   int width = 0, height = 0;
-  std::vector<float> values;
+  PixelVector<float> values;  // huge pages for megapixel planes (harness/image/image.h)
   Plane() = default;
   Plane(int w, int h) : width(w), height(h), values(std::size_t(w) * std::size_t(h), 0.0f) {}
   float* row(int y) { return values.data() + std::size_t(y) * std::size_t(width); }
@@ -368,24 +368,33 @@ double flip_mean(const ImageF& map) {
   return sum / double(n);
 }
 
-double flip_weighted_percentile(const ImageF& map, double p) {
+std::vector<double> flip_weighted_percentiles(const ImageF& map, const std::vector<double>& ps) {
   const std::size_t n = std::size_t(map.width) * std::size_t(map.height);
-  std::vector<float> v(n);
+  PixelVector<float> v(n);
   double total = 0;
   for (std::size_t i = 0; i < n; ++i) {
     v[i] = map.pixels[i * std::size_t(map.channels)];
     total += double(v[i]);
   }
-  if (n == 0 || !(total > 0)) return 0;
+  std::vector<double> out(ps.size(), 0.0);
+  if (n == 0 || !(total > 0)) return out;
   std::sort(v.begin(), v.end());
-  const double target = std::clamp(p, 0.0, 100.0) / 100.0 * total;
+  // Each p's answer in one pass over the sorted values: the running sum
+  // only grows, so the p are answered in increasing order.
+  std::vector<std::size_t> order(ps.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&ps](std::size_t a, std::size_t b) { return ps[a] < ps[b]; });
   double acc = 0;
-  for (float x : v) {
-    acc += double(x);
-    if (acc >= target) return double(x);
+  std::size_t i = 0;
+  for (std::size_t k : order) {
+    const double target = std::clamp(ps[k], 0.0, 100.0) / 100.0 * total;
+    while (i < n && acc < target) acc += double(v[i++]);
+    out[k] = double(v[i == 0 ? 0 : i - 1]);
   }
-  return double(v.back());
+  return out;
 }
+
+double flip_weighted_percentile(const ImageF& map, double p) { return flip_weighted_percentiles(map, {p}).front(); }
 
 ImageF magma(const ImageF& map) {
   static const float table[256][3] = {

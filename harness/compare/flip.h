@@ -13,10 +13,21 @@
 // points on luminance), combined per pixel as dE = dEc^(1 - dEf).
 //
 // Inputs are display values in [0,1] (the renders are display-referred), read
-// as sRGB-encoded; values outside [0,1] are clamped, NaN reads as 0 and alpha
-// is ignored. The metric is symmetric in its two arguments: both pipelines
+// as sRGB-encoded; values outside [0,1] are clamped and NaN reads as 0.
+//
+// Alpha: FLIP sees colour only. Channel 3 is ignored: not composited over a
+// background, not multiplied in; the colour channels are taken as they are
+// stored (straight alpha, harness/image_io/image_io.h), so two pixels of the
+// same colour and different alpha have FLIP 0, and a fully transparent pixel
+// counts with the colour it stores. NVIDIA's tool does the same (it loads
+// PNGs as three channels, dropping alpha). Alpha differences are the pass
+// rule's to catch (image_compare.h compares alpha as a channel), and whoever
+// wants FLIP of what a viewer sees over a background composites first.
+// Grey images (1 channel) are read as R = G = B. The metric is symmetric in its two arguments: both pipelines
 // compare the images through absolute differences (HyAB, and |magnitude_ref -
 // magnitude_test| of the feature responses).
+
+#include <vector>
 
 #include "harness/image/image.h"
 
@@ -46,6 +57,8 @@ double flip_mean(const ImageF& map);
 // [0,1] (each bin weighted by its centre, interpolating linearly inside the
 // bin), so the two agree to about a bin width (0.01), not digit for digit.
 double flip_weighted_percentile(const ImageF& map, double p);
+// The same for several p at once (one sort), in the order of `ps`.
+std::vector<double> flip_weighted_percentiles(const ImageF& map, const std::vector<double>& ps);
 
 // matplotlib's magma colour map applied to channel 0 (clamped to [0,1]; NaN
 // reads as 1): RGBA, alpha 1, 256 entries, entry floor(255 v) as in the

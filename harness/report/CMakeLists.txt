@@ -3,7 +3,7 @@
 find_package(pugixml REQUIRED)  # Debian's libpugixml-dev config
 add_library(gooch_report STATIC json_results.cpp junit.cpp html_report.cpp console.cpp)
 gooch_target_defaults(gooch_report)
-target_link_libraries(gooch_report PUBLIC gooch_compare gooch_core PRIVATE nlohmann_json::nlohmann_json pugixml::pugixml)
+target_link_libraries(gooch_report PUBLIC gooch_compare gooch_core PUBLIC nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml)
 
 # The HTML report's style sheet and script are files, embedded at build time
 # (like shaders) and inlined into index.html so the report folder needs

@@ -28,6 +28,8 @@ json number(double v) {
   return v;
 }
 
+}  // namespace
+
 json to_json(const Tolerance& t) {
   json j = {{"threshold", number(t.threshold)},   {"max_fraction", number(t.max_fraction)},
             {"hard_max", number(t.hard_max)},     {"shift_radius", t.shift_radius},
@@ -59,6 +61,10 @@ json to_json(const CompareResults& r) {
   if (r.flip_percentile) j["flip_percentile"] = {number(r.flip_percentile->first), number(r.flip_percentile->second)};
   return j;
 }
+
+namespace {
+
+using report::to_json;  // the public overloads above, beside this one
 
 json to_json(const CaseResult& c) {
   json j = {{"suite", c.suite},           {"name", c.name},

@@ -12,12 +12,18 @@
 // "images", "render_ms", "compare_ms"}]}. Field names are those of the
 // structs in results.h and image_compare.h.
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
 #include "harness/report/results.h"
 
 namespace gooch::report {
+
+// One comparison's parts, as they appear in results.json (`gooch compare
+// --json` prints the same objects).
+nlohmann::json to_json(const CompareResults& metrics);
+nlohmann::json to_json(const Tolerance& tolerance);
 
 std::string results_to_json(const RunResults& results);  // pretty-printed, 2-space indent
 // `source` names the input in errors (a file path). Malformed input throws

@@ -11,6 +11,14 @@ gooch_add_test_binary(harness GL
 target_compile_definitions(harness_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>")
 add_dependencies(harness_tests gooch)
 
+# The image commands (compare, check --images) end to end through the gooch
+# binary, on image files written by the tests.
+gooch_add_test_binary(cli
+  SOURCES cli/compare_command_test.cpp
+  LIBS gooch_image_io gooch_compare nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>" GOOCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_tests gooch)
+
 # Further areas of harness/ with test binaries of their own.
 foreach(area core compare image_io report truth suite runner bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
