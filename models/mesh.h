@@ -65,6 +65,15 @@ void validate_mesh(const Mesh& mesh);
 // 1e38 used to be told). Larger coordinates are refused as what they are.
 inline constexpr float kMaxCoordinate = 1e18f;
 
+// The largest mesh an import accepts, counted after assimp's triangulation
+// and vertex joining, before gooch copies it: 2^24 triangles and vertices.
+// Measured on 2 cores: an 8.4M-triangle binary STL through `check --against
+// truth` at 64x64 peaked at 5.7 GB and took 109 s (about 680 bytes a
+// triangle), so the cap keeps one case near 11 GB, under half of a 24 GiB
+// machine. A larger mesh is ExitCode::unsupported (exit 9).
+inline constexpr std::size_t kMaxMeshTriangles = std::size_t(1) << 24;
+inline constexpr std::size_t kMaxMeshVertices = std::size_t(1) << 24;
+
 // Drops triangles whose area is zero or below `relative_area` times the
 // squared bounding-box diagonal (a scale-free test, so a tiny model is not
 // emptied). Returns how many were dropped. Unused vertices stay.

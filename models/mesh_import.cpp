@@ -281,6 +281,31 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
     return Error(ExitCode::input, name + ": assimp could not read the file: " + reason);
   };
   if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) throw unreadable();
+  // The resource caps (kMaxMeshTriangles, kMaxMeshVertices): ExitCode::unsupported.
+  const auto refuse_over_caps = [&](const aiScene& in, bool triangles_only) {
+    std::size_t faces = 0, vertices = 0;
+    for (unsigned m = 0; m < in.mNumMeshes; ++m) {
+      const aiMesh* part = in.mMeshes[m];
+      const unsigned surface = triangles_only ? aiPrimitiveType_TRIANGLE
+                                              : (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON);
+      if (!(part->mPrimitiveTypes & surface)) continue;  // points and lines make no triangle
+      faces += part->mNumFaces;
+      vertices += part->mNumVertices;
+    }
+    const std::string why = " (models/mesh.h: about 11 GB to render and compare at the cap)";
+    if (!triangles_only && faces > options.max_triangles) {
+      // As read, before triangulation (parts holding surfaces: a polygon
+      // makes one triangle or more).
+      throw Error(ExitCode::unsupported, name + ": " + std::to_string(faces) + " faces as read, above the cap of " +
+                                             std::to_string(options.max_triangles) + " triangles" + why);
+    }
+    if (triangles_only && (faces > options.max_triangles || vertices > options.max_vertices)) {
+      throw Error(ExitCode::unsupported, name + ": " + std::to_string(faces) + " triangles and " +
+                                             std::to_string(vertices) + " vertices after import, above the caps of " +
+                                             std::to_string(options.max_triangles) + " triangles and " +
+                                             std::to_string(options.max_vertices) + " vertices" + why);
+    }
+  };
   // Debian's assimp is built with assertions, and its triangulation aborts
   // the process when a mesh's declared primitive types disagree with its
   // faces (a truncated PLY does this; found by fuzz_mesh_import). So the
@@ -300,10 +325,13 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
     }
     in->mPrimitiveTypes = types;
   }
+  refuse_over_caps(*scene, false);  // faces as read: each is at least one triangle
   scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_PreTransformVertices |
                                        aiProcess_SortByPType | aiProcess_JoinIdenticalVertices);
   if (!scene || !scene->mRootNode) throw unreadable();
 
+  // The resource cap again after triangulation and joining, before anything is copied.
+  refuse_over_caps(*scene, true);
   Mesh mesh;
   mesh.name = name;
   bool all_have_normals = true;

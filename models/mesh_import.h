@@ -27,6 +27,10 @@ struct ImportOptions {
   // winding, where that is unambiguous (a closed, consistently wound mesh:
   // models/mesh_sanity.h); the suite key `model = { file = ..., fix_winding = true }`.
   bool fix_winding = false;
+  // The resource caps (models/mesh.h); lower ones serve tests and callers
+  // with less memory. Above them: ExitCode::unsupported.
+  std::size_t max_triangles = kMaxMeshTriangles;
+  std::size_t max_vertices = kMaxMeshVertices;
 };
 
 struct ImportReport {
@@ -38,7 +42,9 @@ struct ImportReport {
   WindingFix fix;
 };
 
-// Throws gooch::Error(ExitCode::input) naming the file: missing or
+// Throws gooch::Error(ExitCode::unsupported) for a mesh above
+// kMaxMeshTriangles or kMaxMeshVertices, and gooch::Error(ExitCode::input)
+// naming the file: missing or
 // unreadable, a format assimp does not know, a file assimp cannot parse
 // (with assimp's reason), a PLY whose body does not hold what its header
 // declares (ply_body_mismatch), no triangles, or invalid data (see

@@ -7,6 +7,7 @@
 #include "harness/bench/bench_output.h"
 #include "harness/cli/commands.h"
 #include "harness/runner/case_renderer.h"
+#include "harness/runner/case_truth.h"
 #include "harness/suite/suite_file.h"
 
 namespace gooch::cli {
@@ -39,6 +40,7 @@ Run add_bench_command(CLI::App& app) {
       ->capture_default_str();
   return [o]() {
     const suite::Suite s = suite::load_suite(o->suite, o->load);
+    runner::check_truth_caps("--truth-spp", o->bench.truth_spp, suite::select_cases(s, o->bench.case_glob));
     const fs::path out = output_folder(s, o->out, "bench");
     bench::BenchOptions options = o->bench;
     options.truth_cache_dir = truth_cache_folder(s, "bench");

@@ -67,6 +67,7 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
   runner::RunOptions run = o.run;
   run.mode = mode;
   apply_shard(o, run);
+  if (o.against == "truth") runner::check_truth_caps("--spp", o.spp, runner::run_cases(s, run));
   // bless writes only references and provenance, inside the suite's folder;
   // the others only into their output folder, never the suite's.
   if (mode != runner::Mode::bless) run.out_dir = output_folder(s, o.out, what);
@@ -154,6 +155,8 @@ Run add_truth_command(CLI::App& app) {
   add_read_outside_suite_option(app, o->load);
   return [o]() {
     const suite::Suite s = suite::load_suite(o->suite, o->load);
+    const std::vector<const suite::CaseSpec*> cases = suite::select_cases(s, o->run.case_glob);
+    runner::check_truth_caps("--spp", o->spp, cases);
     const fs::path out = output_folder(s, o->out, "truth");
     std::error_code ec;
     fs::create_directories(out, ec);
@@ -161,7 +164,7 @@ Run add_truth_command(CLI::App& app) {
     runner::TruthSettings truth;
     truth.spp = o->spp;
     truth.cache_dir = truth_cache_folder(s, "truth");
-    for (const suite::CaseSpec* c : suite::select_cases(s, o->run.case_glob)) {
+    for (const suite::CaseSpec* c : cases) {
       const models::Mesh mesh = runner::load_case_mesh(c->model);
       for (const std::string& w : mesh.warnings) std::printf("%s: warning: %s\n", c->name.c_str(), w.c_str());
       std::optional<models::EdgeClassification> edges;

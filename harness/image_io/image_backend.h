@@ -38,6 +38,8 @@ struct ImageBackend {
   // (no association); an image over `max_pixels` is refused from its header.
   ImageF (*decode)(const std::string& path, const std::string& bytes, std::uint64_t max_pixels, ImageFileInfo* info);
   std::map<std::string, std::string> (*decode_metadata)(const std::string& path, const std::string& bytes);
+  // What the header declares (format, size, channels, sample type), no pixel decoded.
+  ImageFileInfo (*decode_info)(const std::string& path, const std::string& bytes);
   // Draws `text` into `image` (RGBA float) with its baseline at (x, y).
   void (*draw_text)(ImageF& image, int x, int y, const std::string& text, int font_px, const std::string& font_file,
                     const float color[4]);
@@ -57,4 +59,4 @@ void preload_image_backend();
 }  // namespace gooch
 
 // The module exports this one symbol.
-extern "C" const gooch::ImageBackend* gooch_image_backend_v3();
+extern "C" const gooch::ImageBackend* gooch_image_backend_v4();

@@ -42,9 +42,9 @@ const ImageBackend* load_backend(std::string& why) {
       continue;
     }
     using Entry = const ImageBackend* (*)();
-    auto entry = reinterpret_cast<Entry>(dlsym(handle, "gooch_image_backend_v3"));
+    auto entry = reinterpret_cast<Entry>(dlsym(handle, "gooch_image_backend_v4"));
     if (!entry) {
-      why += "\n  " + c.string() + ": no gooch_image_backend_v3";
+      why += "\n  " + c.string() + ": no gooch_image_backend_v4";
       continue;
     }
     return entry();
@@ -108,22 +108,41 @@ void write_image(const std::string& path, const Image8& image, const WriteOption
                                    : image_backend().encode_8bit(path, image, options));
 }
 
+namespace {
+
+ImageFileInfo file_info(const png::PngInfo& header) {
+  ImageFileInfo info;
+  info.format = "png";
+  info.width = header.width;
+  info.height = header.height;
+  info.channels = header.channels;
+  info.has_alpha = header.has_alpha;
+  info.sample_type = std::to_string(header.bit_depth) + "-bit" + (header.color_type == 3 ? " palette" : "");
+  for (const std::string& chunk : header.colour_chunks) info.notes.push_back(chunk + " chunk not applied");
+  return info;
+}
+
+}  // namespace
+
 ImageF read_image(const std::string& path, ImageFileInfo* info) {
   const std::string bytes = read_input_file(path, kMaxImageFileBytes, "image");
   if (!png::is_png(bytes)) return image_backend().decode(path, bytes, kMaxImagePixels, info);
   png::PngInfo header;
   ImageF image = png::decode(path, bytes, kMaxImagePixels, &header);
-  if (info) {
-    info->format = "png";
-    info->width = header.width;
-    info->height = header.height;
-    info->channels = header.channels;
-    info->has_alpha = header.has_alpha;
-    info->sample_type = std::to_string(header.bit_depth) + "-bit" + (header.color_type == 3 ? " palette" : "");
-    info->notes.clear();
-    for (const std::string& chunk : header.colour_chunks) info->notes.push_back(chunk + " chunk not applied");
-  }
+  if (info) *info = file_info(header);
   return image;
+}
+
+ImageFileInfo read_image_info(const std::string& path) {
+  const std::string bytes = read_input_file(path, kMaxImageFileBytes, "image");
+  if (!png::is_png(bytes)) return image_backend().decode_info(path, bytes);
+  ImageFileInfo info = file_info(png::read_info(path, bytes));
+  // libspng refuses a zero width or height in IHDR itself; kept for the contract.
+  if (info.width <= 0 || info.height <= 0) {
+    throw Error(ExitCode::input, path + ": the header declares an image of " + std::to_string(info.width) + "x" +
+                                     std::to_string(info.height) + " pixels");
+  }
+  return info;
 }
 
 std::map<std::string, std::string> read_image_metadata(const std::string& path) {

@@ -62,6 +62,14 @@ struct ImageFileInfo {
 // decoded from those bytes; an image over kMaxImagePixels is refused from its
 // header. `info`, when given, receives what the file holds.
 ImageF read_image(const std::string& path, ImageFileInfo* info = nullptr);
+// What the file's header declares, without decoding a pixel (PNG through
+// libspng, other formats through the module): a reference whose size differs
+// from its case's is told apart before its pixels cost anything (a 261 KB
+// PNG can declare 16384x16384, 4 GiB once decoded as float). Any declared
+// size is returned as declared, over kMaxImagePixels too; throws
+// gooch::Error(ExitCode::input) naming the file for one that cannot be read
+// or whose header is damaged or declares no pixel.
+ImageFileInfo read_image_info(const std::string& path);
 // The string metadata of a file (e.g. "gooch:colour").
 std::map<std::string, std::string> read_image_metadata(const std::string& path);
 

@@ -127,25 +127,43 @@ std::string sample_type_name(OIIO::TypeDesc t) {
   }
 }
 
+// What the opened file's header declares; refused (ExitCode::input) when it
+// declares no pixel or channel, or more channels than any format gooch reads.
+ImageFileInfo header_info(const std::string& path, OIIO::ImageInput& in) {
+  const OIIO::ImageSpec& spec = in.spec();
+  const int w = spec.width, h = spec.height, c = spec.nchannels;
+  if (w <= 0 || h <= 0 || c <= 0 || c > 64) {
+    throw Error(ExitCode::input, path + ": the header declares an image of " + std::to_string(w) + "x" +
+                                     std::to_string(h) + " pixels and " + std::to_string(c) + " channels");
+  }
+  ImageFileInfo info;
+  info.format = in.format_name();
+  info.width = w;
+  info.height = h;
+  info.channels = c;
+  info.has_alpha = spec.alpha_channel >= 0 || c == 2 || c >= 4;
+  info.sample_type = sample_type_name(spec.format);
+  return info;
+}
+
+ImageFileInfo module_decode_info(const std::string& path, const std::string& bytes) {
+  OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+  auto in = open_bytes(path, bytes, memory);
+  return header_info(path, *in);
+}
+
 ImageF module_decode(const std::string& path, const std::string& bytes, std::uint64_t max_pixels,
                      ImageFileInfo* info) {
   OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
   auto in = open_bytes(path, bytes, memory);
-  const OIIO::ImageSpec& spec = in->spec();
-  const int w = spec.width, h = spec.height, c = spec.nchannels;
-  if (w <= 0 || h <= 0 || c <= 0 || c > 64 || std::uint64_t(w) * std::uint64_t(h) > max_pixels) {
+  const ImageFileInfo header = header_info(path, *in);
+  const int w = header.width, h = header.height, c = header.channels;
+  if (std::uint64_t(w) * std::uint64_t(h) > max_pixels) {
     throw Error(ExitCode::input, path + ": unsupported image size " + std::to_string(w) + "x" + std::to_string(h) +
                                      "x" + std::to_string(c) + " (at most " + std::to_string(max_pixels) +
                                      " pixels)");
   }
-  if (info) {
-    info->format = in->format_name();
-    info->width = w;
-    info->height = h;
-    info->channels = c;
-    info->has_alpha = spec.alpha_channel >= 0 || c == 2 || c >= 4;
-    info->sample_type = sample_type_name(spec.format);
-  }
+  if (info) *info = header;
   std::vector<float> raw(std::size_t(w) * std::size_t(h) * std::size_t(c));
   if (!in->read_image(0, 0, 0, c, OIIO::TypeDesc::FLOAT, raw.data())) {
     throw Error(ExitCode::input, path + ": cannot decode image: " + in->geterror());
@@ -207,9 +225,10 @@ TextBox module_measure_text(const std::string& text, int font_px, const std::str
 
 }  // namespace gooch
 
-extern "C" __attribute__((visibility("default"))) const gooch::ImageBackend* gooch_image_backend_v3() {
-  static const gooch::ImageBackend backend{&gooch::module_encode_float, &gooch::module_encode_8bit,
-                                           &gooch::module_decode, &gooch::module_decode_metadata,
-                                           &gooch::module_draw_text, &gooch::module_measure_text};
+extern "C" __attribute__((visibility("default"))) const gooch::ImageBackend* gooch_image_backend_v4() {
+  static const gooch::ImageBackend backend{&gooch::module_encode_float,  &gooch::module_encode_8bit,
+                                           &gooch::module_decode,        &gooch::module_decode_metadata,
+                                           &gooch::module_decode_info,   &gooch::module_draw_text,
+                                           &gooch::module_measure_text};
   return &backend;
 }

@@ -40,6 +40,27 @@ truth::TruthOptions case_truth_options(const suite::CaseSpec& spec, const TruthS
   return options;
 }
 
+void check_truth_budget(const suite::CaseSpec& spec, const TruthSettings& settings) {
+  const truth::TruthOptions o = case_truth_options(spec, settings);
+  const long long samples = o.sample_positions.empty() ? o.spp : static_cast<long long>(o.sample_positions.size());
+  if (const std::string why = truth::truth_budget_error(o.width, o.height, samples); !why.empty()) {
+    throw Error(ExitCode::unsupported, "case " + spec.name + ": the ground truth would take " + why);
+  }
+}
+
+void check_truth_caps(const char* option, int spp, const std::vector<const suite::CaseSpec*>& cases) {
+  if (spp > truth::kMaxTruthSpp) {
+    throw Error(ExitCode::unsupported, std::string(option) + " " + std::to_string(spp) + ": above the cap of " +
+                                           std::to_string(truth::kMaxTruthSpp) + " samples a pixel (32x32)");
+  }
+  TruthSettings settings;
+  settings.spp = spp;
+  if (spp == 0) {
+    for (int n : {1, 2, 4}) settings.sample_positions[n].assign(std::size_t(n), glm::dvec2(0.5));
+  }
+  for (const suite::CaseSpec* c : cases) check_truth_budget(*c, settings);
+}
+
 TruthInputs truth_inputs(const suite::CaseSpec& spec, const models::Mesh& mesh, const TruthSettings& settings) {
   TruthInputs in;
   in.spec = spec;

@@ -26,6 +26,16 @@ struct TruthSettings {
   std::filesystem::path cache_dir;    // empty: no cache
 };
 
+// Refuses (gooch::Error, ExitCode::unsupported, naming the case and the
+// numbers) a case whose ground truth would pass the truth's caps
+// (truth::kMaxTruthSpp, scene::kMaxImageSamples) at `settings`: called for
+// every case before any is traced, so a run over the caps does nothing.
+void check_truth_budget(const suite::CaseSpec& spec, const TruthSettings& settings);
+// The same for a command's option `option` = `spp` over `cases`, before
+// anything is traced or written: spp above truth::kMaxTruthSpp names the
+// option; 0 samples where GL does (as many a pixel as the case's MSAA).
+void check_truth_caps(const char* option, int spp, const std::vector<const suite::CaseSpec*>& cases);
+
 // The renderer's options for the case: its size and background, and the
 // sampling of `settings` (GL's sample positions for its sample count, when
 // known, else spp on a regular grid).

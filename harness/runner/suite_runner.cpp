@@ -5,6 +5,7 @@
 #include <fstream>
 #include <future>
 #include <map>
+#include <optional>
 
 #include "harness/compare/flip.h"
 #include "harness/compare/image_compare.h"
@@ -43,6 +44,22 @@ WriteOptions report_png() {
   return o;
 }
 
+// The stored reference's size from its header, without decoding a pixel:
+// when it differs from the case's, the comparison's size mismatch (a 261 KB
+// PNG can declare 16384x16384, which would be decoded first otherwise).
+// nullopt when the sizes agree.
+std::optional<compare::CompareResults> header_size_mismatch(const suite::CaseSpec& spec) {
+  const ImageFileInfo h = read_image_info(spec.reference.string());
+  if (h.width == spec.width && h.height == spec.height) return std::nullopt;
+  compare::CompareResults r;
+  r.width = spec.width;
+  r.height = spec.height;
+  r.size_mismatch = true;
+  r.message = "actual " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " vs reference " +
+              std::to_string(h.width) + "x" + std::to_string(h.height) + " (from its header; not decoded)";
+  return r;
+}
+
 // Compares one rendered case against its expected image and writes the
 // images the report shows. Runs on the worker thread.
 report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec& spec, const ImageF& actual,
@@ -54,6 +71,19 @@ report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec&
   ImageF expected;
   std::string label;
   try {
+    if (!options.against_truth && input_exists(spec.reference)) {
+      // The stored reference (the truth is made at the case's size).
+      if (auto mismatch = header_size_mismatch(spec)) {
+        std::string why;
+        result.status = report::to_status(compare::judge(*mismatch, spec.tolerance, &why));
+        result.message = why;
+        result.metrics = *mismatch;
+        write_image((images / (stem + ".actual.png")).string(), actual, report_png());
+        result.images["actual"] = "images/" + stem + ".actual.png";
+        result.compare_ms = ms_since(t0);
+        return result;
+      }
+    }
     if (!references(spec, expected, label)) {
       result.status = Status::missing_reference;
       result.message = "no reference image: " + label + " (run gooch bless to create it)";
@@ -120,8 +150,11 @@ report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& 
   std::string before = "new";
   if (input_exists(spec.reference)) {
     try {
-      const ImageF old = read_image(spec.reference.string());
-      const compare::CompareResults m = compare::compare_images(actual, old, spec.tolerance);
+      // A size the header already gives away is a failing comparison, found
+      // without decoding the old reference.
+      const std::optional<compare::CompareResults> mismatch = header_size_mismatch(spec);
+      const compare::CompareResults m =
+          mismatch ? *mismatch : compare::compare_images(actual, read_image(spec.reference.string()), spec.tolerance);
       const compare::Verdict s = compare::judge(m, spec.tolerance);
       result.metrics = m;
       if (s == compare::Verdict::pass && !options.bless_all) {
@@ -186,6 +219,17 @@ std::vector<const suite::CaseSpec*> run_cases(const suite::Suite& suite, const R
 report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer, const RunOptions& options,
                              const ReferenceSource& references) {
   const std::vector<const suite::CaseSpec*> cases = run_cases(suite, options);
+  // Every case's mesh first (they are cached for the run anyway): a mesh over
+  // the resource caps (models/mesh.h) ends the run before anything renders or
+  // is written, exit 9; any other mesh error is its case's, reported when it
+  // renders.
+  for (const suite::CaseSpec* c : cases) {
+    try {
+      renderer.mesh(c->model);
+    } catch (const Error& e) {
+      if (e.code() == ExitCode::unsupported) throw Error(e.code(), "case " + c->name + ": " + e.what());
+    }
+  }
   if (options.mode == Mode::bless) {
     // bless writes references and provenance, and only inside the suite's
     // folder: with --read-outside-suite a reference may lie outside it, and

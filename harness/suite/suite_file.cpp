@@ -518,6 +518,11 @@ CaseSpec read_case(const toml::table* defaults, const toml::table& t, const fs::
     throw Error(ExitCode::input, position(file, t.source()) + ": case '" + c.name +
                                      "': lighting: missing (e.g. lighting = { model = \"gooch\" })");
   }
+  // The resource cap (scene::kMaxImageSamples) follows from the ranges above
+  // (resolution at most kMaxTargetSize, samples at most 4): held at compile
+  // time, so raising either range must raise the cap or check it here.
+  static_assert(static_cast<long long>(scene::kMaxTargetSize) * scene::kMaxTargetSize * 4 <= scene::kMaxImageSamples,
+                "resolution x samples can pass scene::kMaxImageSamples: check it when the case is read (exit 9)");
   // The transform's offset relative to its scale (see kMaxTranslateOverScale).
   const double offset = std::max({std::abs(c.transform.translate.x), std::abs(c.transform.translate.y),
                                   std::abs(c.transform.translate.z)});

@@ -136,11 +136,28 @@ void check_options(const TruthOptions& o) {
     fail("TruthOptions.spp must be a perfect square n*n >= 1 (got " + std::to_string(o.spp) + ")");
   }
   if (o.threads < 0) fail("TruthOptions.threads must be >= 0 (got " + std::to_string(o.threads) + ")");
+  const long long samples = o.sample_positions.empty() ? o.spp : static_cast<long long>(o.sample_positions.size());
+  if (const std::string why = truth_budget_error(o.width, o.height, samples); !why.empty()) {
+    throw Error(ExitCode::unsupported, "truth renderer: " + why);
+  }
   for (int c = 0; c < 4; ++c)
     if (!std::isfinite(o.background[c])) fail("TruthOptions.background must be finite");
 }
 
 }  // namespace
+
+std::string truth_budget_error(int width, int height, long long samples) {
+  if (samples > kMaxTruthSpp) {
+    return std::to_string(samples) + " samples a pixel is above the cap of " + std::to_string(kMaxTruthSpp) + " (32x32)";
+  }
+  const long long total = static_cast<long long>(width) * height * samples;
+  if (total > scene::kMaxImageSamples) {
+    return std::to_string(width) + "x" + std::to_string(height) + " pixels x " + std::to_string(samples) +
+           " samples = " + std::to_string(total) + " samples, above the cap of " +
+           std::to_string(scene::kMaxImageSamples) + " for one image (about a minute of tracing)";
+  }
+  return "";
+}
 
 CameraRay camera_ray(const glm::dmat4& inverse_view_projection, int width, int height, double px, double py) {
   const double x = 2.0 * px / width - 1.0, y = 1.0 - 2.0 * py / height;

@@ -53,10 +53,12 @@
 #include <glm/glm.hpp>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "harness/image/image.h"
 #include "harness/scene/camera.h"
+#include "harness/scene/target_spec.h"
 #include "lighting/vectors.h"
 #include "models/mesh.h"
 
@@ -118,6 +120,17 @@ struct TruthScene {
   std::optional<AnalyticSphere> sphere;
   TruthLines lines;
 };
+
+// The most samples a pixel the ground truth takes, 32 x 32: each row's
+// samples are held at once (64 bytes each a thread), and the answer stops
+// changing long before (16 already agrees with GL within 1/255 inside
+// surfaces). Past it, or past scene::kMaxImageSamples for the whole image,
+// render() throws gooch::Error(ExitCode::unsupported).
+inline constexpr int kMaxTruthSpp = 1024;
+
+// Why `width` x `height` pixels at `samples` a pixel is more than the ground
+// truth takes (the two caps above), or "" when it is not.
+std::string truth_budget_error(int width, int height, long long samples);
 
 struct TruthOptions {
   int width = 0, height = 0;

@@ -273,6 +273,32 @@ TEST_F(MeshImport, WarningsTravelWithTheMeshAndFixWindingReversesInwardFaces) {
   EXPECT_TRUE(import_mesh(write("outward.obj", obj_text(fixture()))).warnings.empty());
 }
 
+TEST_F(MeshImport, MeshesOverTheCapsAreUnsupported) {
+  const fs::path file = write("cube.obj", obj_text(fixture()));  // 12 triangles, 8 vertices
+  ImportOptions caps;
+  caps.max_triangles = 11;
+  try {
+    import_mesh(file, caps);
+    ADD_FAILURE() << "imported";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::unsupported);
+    EXPECT_NE(std::string(e.what()).find("cube.obj: 12 faces as read, above the cap of 11 triangles"),
+              std::string::npos) << e.what();
+  }
+  caps.max_triangles = 12;
+  caps.max_vertices = 7;
+  try {
+    import_mesh(file, caps);
+    ADD_FAILURE() << "imported";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::unsupported);
+    EXPECT_NE(std::string(e.what()).find("12 triangles and 8 vertices after import, above the caps"),
+              std::string::npos) << e.what();
+  }
+  caps.max_vertices = 8;
+  EXPECT_EQ(import_mesh(file, caps).triangle_count(), 12u);  // at the caps: accepted
+}
+
 TEST_F(MeshImport, InvalidIndicesAreNamed) {
   expect_input_error(write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"), "");
 }

@@ -23,6 +23,7 @@ namespace gooch::testing {
 struct GoochRun {
   int code = -1;  // exit status; -1 when killed by a signal
   std::string out, err;
+  long max_rss_kb = 0;  // the child's peak resident memory (getrusage's ru_maxrss)
 };
 
 inline std::string slurp(const std::filesystem::path& p) {
@@ -69,8 +70,9 @@ inline GoochRun run_gooch(const std::vector<std::string>& args, const GoochOptio
     _exit(127);
   }
   int status = 0;
-  waitpid(child, &status, 0);
-  GoochRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  rusage usage{};
+  wait4(child, &status, 0, &usage);
+  GoochRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err), usage.ru_maxrss};
   fs::remove(out);
   fs::remove(err);
   return r;

@@ -72,6 +72,9 @@ TEST(HostileValues, CommandLineValuesAreRefusedNamingTheOption) {
     for (std::string w; words >> w;) {
       if (const std::size_t at = w.find("{suite}"); at != std::string::npos) w.replace(at, 7, suite);
       if (const std::size_t at = w.find("{out}"); at != std::string::npos) w.replace(at, 5, out.string());
+      if (const std::size_t at = w.find("{corpus}"); at != std::string::npos) {
+        w.replace(at, 8, (fs::path(GOOCH_SOURCE_DIR) / "tests" / "reliability" / "corpus").string());
+      }
       args.push_back(w);
     }
     const std::string message = trim(line.substr(b + 1));

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "harness/core/error.h"
@@ -81,6 +83,40 @@ TEST(ImageIo, ErrorsNameTheFileAndReason) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::input);
     EXPECT_NE(std::string(e.what()).find("garbage.png"), std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
+// read_image_info reads the header only, through libspng (PNG) and through
+// the module (TIFF, EXR). A PNG whose pixel data is cut off after its header
+// still gives its declared size, and cannot be decoded.
+TEST(ImageIo, InfoIsReadFromTheHeaderWithoutDecodingPixels) {
+  const fs::path dir = temp_dir();
+  for (const char* name : {"i.png", "i.tif", "i.exr"}) {
+    const fs::path path = dir / name;
+    WriteOptions o;
+    o.depth = fs::path(name).extension() == ".png" ? PixelDepth::u8 : PixelDepth::f32;
+    write_image(path.string(), gradient(37, 23), o);
+    const ImageFileInfo info = read_image_info(path.string());
+    EXPECT_EQ(info.width, 37) << name;
+    EXPECT_EQ(info.height, 23) << name;
+    EXPECT_EQ(info.channels, 4) << name;
+  }
+  const fs::path png = dir / "i.png";
+  fs::resize_file(png, 33 + 12);  // signature, IHDR and the next chunk's length and type
+  const ImageFileInfo cut = read_image_info(png.string());
+  EXPECT_EQ(cut.width, 37);
+  EXPECT_EQ(cut.height, 23);
+  EXPECT_THROW(read_image(png.string()), Error);
+  // No header at all: an input error naming the file.
+  const fs::path garbage = dir / "garbage.tif";
+  { std::FILE* f = std::fopen(garbage.c_str(), "wb"); std::fputs("not an image", f); std::fclose(f); }
+  try {
+    read_image_info(garbage.string());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::input);
+    EXPECT_NE(std::string(e.what()).find("garbage.tif"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
 }
