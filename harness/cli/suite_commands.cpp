@@ -8,10 +8,12 @@
 #include "harness/cli/commands.h"
 #include "harness/core/error.h"
 #include "harness/core/paths.h"
+#include "harness/core/profile.h"
 #include "harness/image_io/image_backend.h"
 #include "harness/image_io/image_io.h"
 #include "harness/report/html_report.h"
 #include "harness/report/json_results.h"
+#include "harness/report/profile_report.h"
 #include "harness/runner/case_renderer.h"
 #include "harness/runner/case_truth.h"
 #include "harness/runner/contact_sheet.h"
@@ -33,7 +35,28 @@ struct SuiteOptions {
   std::string against = "reference";
   int spp = 0;
   suite::LoadOptions load;
+  bool profile = false;
 };
+
+void add_profile_option(CLI::App& app, bool& profile) {
+  app.add_flag("--profile", profile,
+               "time every stage (context, programs, meshes, edges, draws, read-back, decode, compare, encode, "
+               "writes, fsync, reports), summed over the run and per case: printed at the end, and in "
+               "results.json and index.html");
+}
+
+// The stages so far into the run's results: the run's table and each case's.
+void attach_profile(report::RunResults& results) {
+  const profile::Snapshot snapshot = profile::snapshot();
+  results.profile = report::run_profile(snapshot);
+  for (std::size_t i = 0; i < results.cases.size(); ++i) {
+    results.cases[i].profile = report::case_profile(snapshot, int(i));
+  }
+}
+
+void print_profile(const report::RunResults& results) {
+  std::printf("%s", report::profile_table(report::run_profile(profile::snapshot()), results.cases).c_str());
+}
 
 void add_suite_options(CLI::App& app, SuiteOptions& o, bool needs_suite = true) {
   add_context_options(app, o.context);
@@ -42,6 +65,7 @@ void add_suite_options(CLI::App& app, SuiteOptions& o, bool needs_suite = true) 
   app.add_option("--shard", o.shard, "run share I of N of the cases (deterministic), e.g. 2/4")->check(shard_spec());
   app.add_flag("--explain", o.run.explain, "print each case's render plan");
   add_read_outside_suite_option(app, o.load);
+  add_profile_option(app, o.profile);
 }
 
 void apply_shard(const SuiteOptions& o, runner::RunOptions& run) {
@@ -63,7 +87,11 @@ bool needs_image_backend(const suite::Suite& s, bool against_truth) {
 }
 
 int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
-  const suite::Suite s = suite::load_suite(o.suite, o.load);
+  if (o.profile) profile::enable();
+  const suite::Suite s = [&] {
+    const profile::Scope timed(profile::Stage::suite_read);
+    return suite::load_suite(o.suite, o.load);
+  }();
   runner::RunOptions run = o.run;
   run.mode = mode;
   apply_shard(o, run);
@@ -71,7 +99,10 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
   // bless writes only references and provenance, inside the suite's folder;
   // the others only into their output folder, never the suite's.
   if (mode != runner::Mode::bless) run.out_dir = output_folder(s, o.out, what);
-  auto ctx = gl::create_context(o.context);
+  auto ctx = [&] {
+    const profile::Scope timed(profile::Stage::context);
+    return gl::create_context(o.context);
+  }();
   // PNG needs no OpenImageIO (image_io.h). When the run will need it (EXR
   // of the ground truth's cache, references in other formats), it loads on
   // a worker while the first cases render (after the context: both would
@@ -90,6 +121,7 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
       for (int n : {1, 2, 4}) truth.sample_positions[n] = renderer.sample_positions(n);
     }
     references = [&renderer, truth](const suite::CaseSpec& spec, ImageF& out, std::string& label) {
+      const profile::Scope timed(profile::Stage::truth);
       const runner::RenderPlan plan = runner::plan_case(spec);
       const models::EdgeClassification* edges =
           plan.lines() ? &renderer.edges(spec.model, spec.edges.crease_angle_degrees) : nullptr;
@@ -99,11 +131,13 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
       return true;
     };
   }
-  const report::RunResults results = runner::run_suite(s, renderer, run, references);
+  report::RunResults results = runner::run_suite(s, renderer, run, references);
+  if (o.profile) attach_profile(results);
   if (mode == runner::Mode::check) {
     runner::write_reports(results, run.out_dir);
     std::printf("report: %s\n", (run.out_dir / "index.html").string().c_str());
   }
+  if (o.profile) print_profile(results);
   return int(exit_code(results.worst()));
 }
 
@@ -153,8 +187,13 @@ Run add_truth_command(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--out", o->out, "folder for the EXR images (default out/truth/<suite>)");
   add_read_outside_suite_option(app, o->load);
+  add_profile_option(app, o->profile);
   return [o]() {
-    const suite::Suite s = suite::load_suite(o->suite, o->load);
+    if (o->profile) profile::enable();
+    const suite::Suite s = [&] {
+      const profile::Scope timed(profile::Stage::suite_read);
+      return suite::load_suite(o->suite, o->load);
+    }();
     const std::vector<const suite::CaseSpec*> cases = suite::select_cases(s, o->run.case_glob);
     runner::check_truth_caps("--spp", o->spp, cases);
     const fs::path out = output_folder(s, o->out, "truth");
@@ -164,7 +203,14 @@ Run add_truth_command(CLI::App& app) {
     runner::TruthSettings truth;
     truth.spp = o->spp;
     truth.cache_dir = truth_cache_folder(s, "truth");
-    for (const suite::CaseSpec* c : cases) {
+    report::RunResults results;
+    for (std::size_t index = 0; index < cases.size(); ++index) {
+      const suite::CaseSpec* c = cases[index];
+      const profile::CaseScope this_case{int(index)};
+      report::CaseResult result;
+      result.suite = s.name;
+      result.name = c->name;
+      results.cases.push_back(result);
       const models::Mesh mesh = runner::load_case_mesh(c->model);
       for (const std::string& w : mesh.warnings) std::printf("%s: warning: %s\n", c->name.c_str(), w.c_str());
       std::optional<models::EdgeClassification> edges;
@@ -173,13 +219,20 @@ Run add_truth_command(CLI::App& app) {
         eo.crease_angle_degrees = c->edges.crease_angle_degrees;
         edges = models::classify_edges(mesh, eo);
       }
-      const ImageF image = runner::render_case_truth(*c, mesh, edges ? &*edges : nullptr, truth);
+      const ImageF image = [&] {
+        const profile::Scope timed(profile::Stage::truth);
+        return runner::render_case_truth(*c, mesh, edges ? &*edges : nullptr, truth);
+      }();
       WriteOptions w;
       w.depth = PixelDepth::f32;
       w.metadata["gooch:truth"] = "spp " + std::to_string(truth.spp);
       const std::string path = output_file(out, c->name, ".exr").string();
       write_image(path, image, w);
       std::printf("wrote %s\n", path.c_str());
+    }
+    if (o->profile) {
+      attach_profile(results);
+      print_profile(results);
     }
     return 0;
   };

@@ -18,6 +18,7 @@
 #include <set>
 
 #include "harness/core/error.h"
+#include "harness/core/profile.h"
 
 namespace gooch {
 
@@ -140,6 +141,7 @@ void sweep_once(const fs::path& dir) {
 }
 
 void sync_directory(const fs::path& dir, const fs::path& target) {
+  const profile::Scope synced(profile::Stage::fsync);
   Fd fd(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
   if (fd.get() < 0 || ::fsync(fd.get()) != 0) {
     // Some file systems cannot sync a directory at all (EINVAL); the file
@@ -203,6 +205,7 @@ bool already_holds(const fs::path& path, std::string_view bytes) {
 }  // namespace
 
 void write_file_atomically(const fs::path& path, std::string_view bytes) {
+  const profile::Scope timed(profile::Stage::file_write);
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   sweep_once(dir);
   if (already_holds(path, bytes)) return;
@@ -239,7 +242,10 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
     data += n;
     left -= std::size_t(n);
   }
-  if (::fsync(fd.get()) != 0) fail("flushing to disk the temporary", errno);
+  {
+    const profile::Scope synced(profile::Stage::fsync);
+    if (::fsync(fd.get()) != 0) fail("flushing to disk the temporary", errno);
+  }
   if (::close(fd.release()) != 0) fail("closing the temporary", errno);
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail("renaming over the target the temporary", errno);
   sync_directory(dir, path);

@@ -11,6 +11,7 @@
 
 #include "harness/core/error.h"
 #include "harness/core/files.h"
+#include "harness/core/profile.h"
 #include "harness/image_io/image_backend.h"
 #include "harness/image_io/png_codec.h"
 
@@ -99,11 +100,13 @@ void write_bytes(const std::string& path, const std::vector<unsigned char>& byte
 }  // namespace
 
 void write_image(const std::string& path, const ImageF& image, const WriteOptions& options) {
+  const profile::Scope timed(profile::Stage::encode);  // the write inside is charged to its own stages
   write_bytes(path, png_path(path) ? png::encode(path, image, options)
                                    : image_backend().encode_float(path, image, options));
 }
 
 void write_image(const std::string& path, const Image8& image, const WriteOptions& options) {
+  const profile::Scope timed(profile::Stage::encode);
   write_bytes(path, png_path(path) ? png::encode(path, image, options)
                                    : image_backend().encode_8bit(path, image, options));
 }

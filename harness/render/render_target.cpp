@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "harness/core/error.h"
+#include "harness/core/profile.h"
 
 namespace gooch::render {
 
@@ -111,7 +112,12 @@ void RenderTarget::resolve() const {
 }
 
 void RenderTarget::read(GLenum type, void* out) const {
-  resolve();
+  {
+    const profile::Scope timed(profile::Stage::resolve);
+    resolve();
+    if (profile::enabled()) glFinish();  // charge the flushed frame and the blit here, not to the read-back
+  }
+  const profile::Scope timed(profile::Stage::readback);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.id());
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -136,6 +142,7 @@ void flip_rows(ImageT<T>& img) {
 
 ImageF RenderTarget::read_float() const {
   ImageF img;
+  const profile::Scope timed(profile::Stage::readback);
   try {
     img = ImageF(spec_.width, spec_.height, 4);
   } catch (const std::bad_alloc&) {

@@ -186,8 +186,36 @@ void case_section(Page& p, const CaseResult& c, int index) {
   p.element("caption", "time");
   p.row("render", num(c.render_ms) + " ms");
   p.row("compare", num(c.compare_ms) + " ms");
+  // --profile: the case's stages, every thread's time together.
+  for (const StageTime& st : c.profile) {
+    p.row(st.stage, num(st.main_ms + st.other_ms) + " ms" + (st.hits ? " (" + std::to_string(st.hits) + " hits)" : ""));
+  }
   p.close("table");
   p.close("section");
+}
+
+// --profile: where the run's time went (harness/core/profile.h explains the
+// accounting: main thread = critical path, other threads overlap it).
+void profile_section(Page& p, const RunProfile& profile) {
+  p.open("table", {{"class", "profile"}});
+  p.element("caption", "profile: wall " + num(profile.wall_ms) +
+                           " ms; the main thread's stages are the critical path, other threads overlap them");
+  p.raw("<tr><th>stage</th><th>main thread ms</th><th>% of wall</th><th>other threads ms</th><th>count</th>"
+        "<th>hits</th></tr>\n");
+  const auto cells = [&](const std::string& stage, double main, const std::string& other, const std::string& count,
+                         const std::string& hits) {
+    p.raw("<tr><td>" + escape_html(stage) + "</td><td>" + num(main) + "</td><td>" +
+          num(profile.wall_ms > 0 ? 100.0 * main / profile.wall_ms : 0.0) + "</td><td>" + other + "</td><td>" + count +
+          "</td><td>" + hits + "</td></tr>\n");
+  };
+  double other = 0;
+  for (const StageTime& s : profile.stages) {
+    cells(s.stage, s.main_ms, num(s.other_ms), std::to_string(s.count), std::to_string(s.hits));
+    other += s.other_ms;
+  }
+  cells("sum", profile.main_ms(), num(other), "", "");
+  cells("unaccounted (start-up, reports)", profile.wall_ms - profile.main_ms(), "", "", "");
+  p.close("table");
 }
 
 }  // namespace
@@ -287,6 +315,8 @@ std::string html_report(const RunResults& results, const HtmlReportOptions& opti
     p.element("a", "benchmark plot", {{"href", url_path(*options.bench_plot)}});
     p.close("p");
   }
+
+  if (results.profile) profile_section(p, *results.profile);
 
   std::vector<const CaseResult*> order;
   for (const CaseResult& c : results.cases) order.push_back(&c);

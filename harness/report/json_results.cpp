@@ -66,6 +66,15 @@ namespace {
 
 using report::to_json;  // the public overloads above, beside this one
 
+json to_json(const std::vector<StageTime>& stages) {
+  json a = json::array();
+  for (const StageTime& s : stages) {
+    a.push_back({{"stage", s.stage}, {"main_ms", number(s.main_ms)}, {"other_ms", number(s.other_ms)},
+                 {"count", s.count}, {"hits", s.hits}});
+  }
+  return a;
+}
+
 json to_json(const CaseResult& c) {
   json j = {{"suite", c.suite},           {"name", c.name},
             {"status", to_string(c.status)}, {"message", c.message},
@@ -74,6 +83,7 @@ json to_json(const CaseResult& c) {
             {"compare_ms", number(c.compare_ms)}};
   if (c.metrics) j["metrics"] = to_json(*c.metrics);
   j["warnings"] = c.warnings;
+  if (!c.profile.empty()) j["profile"] = to_json(c.profile);
   return j;
 }
 
@@ -241,6 +251,23 @@ CompareResults metrics_from(const Reader& r) {
   return m;
 }
 
+std::vector<StageTime> stages_from(const Reader& r, const char* key, const std::string& source) {
+  std::vector<StageTime> out;
+  const json& a = r.field(key);
+  if (!a.is_array()) r.fail(key, "an array", a);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Reader s(a[i], r.path(key) + "[" + std::to_string(i) + "]", source);
+    StageTime t;
+    t.stage = s.string("stage");
+    t.main_ms = s.number("main_ms");
+    t.other_ms = s.number("other_ms");
+    t.count = s.count("count");
+    t.hits = s.count("hits");
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
 CaseResult case_from(const Reader& r, const std::string& source) {
   CaseResult c;
   c.suite = r.string("suite");
@@ -260,6 +287,7 @@ CaseResult case_from(const Reader& r, const std::string& source) {
   c.warnings = r.string_list("warnings");
   c.render_ms = r.has("render_ms") ? r.number("render_ms") : 0.0;
   c.compare_ms = r.has("compare_ms") ? r.number("compare_ms") : 0.0;
+  if (r.has("profile")) c.profile = stages_from(r, "profile", source);
   return c;
 }
 
@@ -291,7 +319,11 @@ std::string results_to_json(const RunResults& results) {
                   {"shard", results.shard},
                   {"summary", {{"worst", to_string(results.worst())}, {"counts", counts}}},
                   {"cases", cases}};
-  return j.dump(2) + "\n";
+  json out = j;
+  if (results.profile) {
+    out["profile"] = {{"wall_ms", number(results.profile->wall_ms)}, {"stages", to_json(results.profile->stages)}};
+  }
+  return out.dump(2) + "\n";
 }
 
 RunResults results_from_json(const std::string& text, const std::string& source) {
@@ -321,6 +353,13 @@ RunResults results_from_json(const std::string& text, const std::string& source)
   if (!cases.is_array()) top.fail("cases", "an array", cases);
   for (std::size_t i = 0; i < cases.size(); ++i) {
     out.cases.push_back(case_from(Reader(cases[i], "cases[" + std::to_string(i) + "]", source), source));
+  }
+  if (top.has("profile")) {
+    const Reader p = top.object("profile");
+    RunProfile profile;
+    profile.wall_ms = p.number("wall_ms");
+    profile.stages = stages_from(p, "stages", source);
+    out.profile = std::move(profile);
   }
   return out;
 }

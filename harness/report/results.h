@@ -3,6 +3,7 @@
 // case, one RunResults a run (or a shard of one). JSON is the file format
 // (json_results.h); JUnit, HTML and the console are views of it.
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -27,6 +28,26 @@ inline Status to_status(compare::Verdict v) {
   return Status::error;
 }
 
+// --profile (harness/core/profile.h): one stage's time, on the main thread
+// (the critical path) and on the other threads (overlapping it).
+struct StageTime {
+  std::string stage;
+  double main_ms = 0, other_ms = 0;
+  std::uint64_t count = 0, hits = 0;  // scopes timed; cache hits
+  bool operator==(const StageTime&) const = default;
+};
+
+struct RunProfile {
+  double wall_ms = 0;              // the run, from the start of the command to the snapshot
+  std::vector<StageTime> stages;   // in pipeline order; stages that saw no work are left out
+  double main_ms() const {
+    double sum = 0;
+    for (const StageTime& s : stages) sum += s.main_ms;
+    return sum;
+  }
+  bool operator==(const RunProfile&) const = default;
+};
+
 struct CaseResult {
   std::string suite, name;
   Status status = Status::pass;
@@ -41,6 +62,7 @@ struct CaseResult {
   // (e.g. the mesh's faces are wound inward: models/mesh_sanity.h). Every
   // report shows them; they do not change the status.
   std::vector<std::string> warnings;
+  std::vector<StageTime> profile;  // with --profile: this case's stages
 
   std::string id() const { return suite + "/" + name; }
   bool operator==(const CaseResult&) const = default;
@@ -50,6 +72,9 @@ struct RunResults {
   std::string suite, tool_version, renderer, started_at;
   std::string shard = "1/1";  // "k/n": this file holds shard k of n
   std::vector<CaseResult> cases;
+  // With --profile: the run's stages, up to the moment the reports were
+  // written (the console's table, printed after them, includes writing them).
+  std::optional<RunProfile> profile;
 
   // The run's result is the worst case status (piglit's rule); pass when empty.
   Status worst() const {

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "harness/core/error.h"
+#include "harness/core/profile.h"
 #include "harness/render/lighting_binding.h"
 #include "lighting/models.h"
 #include "models/mesh_import.h"
@@ -84,14 +86,17 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
 
 models::Mesh load_case_mesh(const suite::ModelSpec& model) {
   if (!model.file.empty()) {
+    const profile::Scope timed(profile::Stage::mesh_import);
     models::ImportOptions options;
     options.fix_winding = model.fix_winding;
     return models::import_mesh(model.file, options);
   }
+  const profile::Scope timed(profile::Stage::mesh_generate);
   return models::make_procedural(model.procedural, suite::procedural_params(model));
 }
 
 CaseView case_view(const suite::CaseSpec& spec, const models::Mesh& mesh) {
+  const profile::Scope timed(profile::Stage::mesh_checks);
   CaseView v;
   v.model = spec.transform.matrix();
   const models::Bounds b = mesh.bounds();
@@ -137,6 +142,7 @@ GlCaseRenderer::ModelEntry& GlCaseRenderer::model_entry(const suite::ModelSpec& 
   if (it == models_.end()) {
     ModelEntry e;
     e.mesh = load_case_mesh(model);
+    const profile::Scope timed(profile::Stage::mesh_checks);
     e.normals_can_vanish = models::interpolated_normals_can_vanish(e.mesh);
     ++counts_.meshes_loaded;
     it = models_.emplace(key, std::move(e)).first;
@@ -189,7 +195,9 @@ const render::Program& GlCaseRenderer::program(const suite::CaseSpec& spec, cons
   options.face_normal_fallback = plan.face_normal_fallback;
   const render::ModelProgramKey key = render::model_program_key(spec.lighting, options);
   auto it = programs_.find(key);
+  if (it != programs_.end()) profile::hit(profile::Stage::program_compile);
   if (it == programs_.end()) {
+    const profile::Scope timed(profile::Stage::program_compile);
     it = programs_.emplace(key, render::build_model_program(spec.lighting, options)).first;
     ++counts_.programs_built;
   }
@@ -231,6 +239,7 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   ModelEntry& entry = model_entry(spec.model);
   const RenderPlan plan = plan_case(spec, entry.normals_can_vanish);
   if (!entry.gpu) {
+    const profile::Scope timed(profile::Stage::upload);
     entry.gpu = std::make_unique<render::GpuMesh>(entry.mesh);
     ++counts_.meshes_uploaded;
   }
@@ -238,6 +247,7 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   render::RenderTarget& t = target(plan.target);
   const render::Program& prog = program(spec, plan);
 
+  std::optional<profile::Scope> stage(std::in_place, profile::Stage::draw);
   t.bind_for_drawing();
   glDisable(GL_BLEND);
   glClearColor(float(spec.background.x), float(spec.background.y), float(spec.background.z),
@@ -249,9 +259,13 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   frame.light_direction = view.light;
   render::draw_model(prog, *entry.gpu, frame, spec.lighting);
   if (plan.stripe_table) ++counts_.stripe_tables_bound;
+  // With --profile, GL's queued work is charged to the stage that queued it.
+  if (profile::enabled()) glFinish();
+  stage.reset();
 
   if (plan.capsule_lines) {
     models::EdgeSegments segments = case_lines(spec, edges(spec.model, spec.edges.crease_angle_degrees), view);
+    const profile::Scope timed(profile::Stage::lines);
     if (!plan.silhouette_extraction) segments.silhouettes.clear();  // the back-face pass draws them
     if (!lines_) lines_ = std::make_unique<render::LinePass>();
     render::LineStyle style;
@@ -261,11 +275,13 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
     style.color = glm::vec3(spec.edges.color);
     lines_->draw(segments, view.camera, view.model, plan.target, style);
     ++counts_.line_passes_drawn;
+    if (profile::enabled()) glFinish();
   }
   if (plan.backface_silhouettes) {
     // After the line pass: it copies the surface depth, which this pass
     // leaves alone (no depth writes), and with one line colour the order
     // does not change the image.
+    const profile::Scope timed(profile::Stage::lines);
     if (!backfaces_) backfaces_ = std::make_unique<render::BackfaceSilhouettePass>();
     render::BackfaceStyle style;
     style.method = plan.silhouette_method;
@@ -273,6 +289,7 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
     style.color = glm::vec3(spec.edges.color);
     backfaces_->draw(*entry.gpu, frame, plan.target, style);
     ++counts_.backface_passes_drawn;
+    if (profile::enabled()) glFinish();
   }
   ImageF image = t.read_float();
   check_errors(("rendering case " + spec.name).c_str());

@@ -12,6 +12,7 @@
 #include "harness/core/error.h"
 #include "harness/core/files.h"
 #include "harness/core/paths.h"
+#include "harness/core/profile.h"
 #include "harness/image_io/image_io.h"
 #include "harness/report/console.h"
 #include "harness/report/html_report.h"
@@ -66,6 +67,7 @@ report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec&
                                const ReferenceSource& references, const RunOptions& options,
                                report::CaseResult result) {
   const auto t0 = std::chrono::steady_clock::now();
+  const profile::Scope timed(profile::Stage::compare);  // what no inner stage (decode, encode, write) takes
   const fs::path images = options.out_dir / "images";
   const std::string stem = file_stem(spec.name);
   ImageF expected;
@@ -147,14 +149,20 @@ report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& 
                               const RunOptions& options,
                               const Provenance& provenance, report::CaseResult result) {
   const auto t0 = std::chrono::steady_clock::now();
+  const profile::Scope timed(profile::Stage::compare);
   std::string before = "new";
   if (input_exists(spec.reference)) {
     try {
       // A size the header already gives away is a failing comparison, found
       // without decoding the old reference.
       const std::optional<compare::CompareResults> mismatch = header_size_mismatch(spec);
-      const compare::CompareResults m =
-          mismatch ? *mismatch : compare::compare_images(actual, read_image(spec.reference.string()), spec.tolerance);
+      const compare::CompareResults m = mismatch ? *mismatch : [&] {
+        const ImageF old = [&] {
+          const profile::Scope decoding(profile::Stage::reference_decode);
+          return read_image(spec.reference.string());
+        }();
+        return compare::compare_images(actual, old, spec.tolerance);
+      }();
       const compare::Verdict s = compare::judge(m, spec.tolerance);
       result.metrics = m;
       if (s == compare::Verdict::pass && !options.bless_all) {
@@ -198,6 +206,7 @@ report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& 
 
 ReferenceSource stored_references() {
   return [](const suite::CaseSpec& spec, ImageF& out, std::string& label) {
+    const profile::Scope timed(profile::Stage::reference_decode);
     label = spec.reference.string();
     if (!input_exists(spec.reference)) return false;
     out = read_image(spec.reference.string());
@@ -271,12 +280,18 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   std::future<report::CaseResult> pending;
   const auto collect = [&]() {
     if (!pending.valid()) return;
-    report::CaseResult r = pending.get();
+    report::CaseResult r = [&] {
+      const profile::Scope waiting(profile::Stage::wait);
+      return pending.get();
+    }();
     console.finish(r);
     run.cases.push_back(std::move(r));
   };
 
-  for (const suite::CaseSpec* spec : cases) {
+  for (std::size_t index = 0; index < cases.size(); ++index) {
+    const suite::CaseSpec* spec = cases[index];
+    const int case_index = int(index);
+    const profile::CaseScope this_case(case_index);
     report::CaseResult result;
     result.suite = suite.name;
     result.name = spec->name;
@@ -286,6 +301,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
     console.start(result.id());
     if (incremental) {
       try {
+        const profile::Scope hashing(profile::Stage::incremental);
         const std::string inputs = hash_inputs(case_inputs(*spec, renderer.mesh(spec->model), renderer.context().info()));
         const std::string reference = options.against_truth ? "truth" : file_hash(spec->reference);
         hashes[spec->name] = {inputs, reference};
@@ -323,14 +339,16 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
     const suite::CaseSpec& c = *spec;
     switch (options.mode) {
       case Mode::check:
-        pending = std::async(std::launch::async, [&suite, &c, &references, &options, img = std::move(image),
-                                                  r = std::move(result)]() mutable {
+        pending = std::async(std::launch::async, [&suite, &c, &references, &options, case_index,
+                                                  img = std::move(image), r = std::move(result)]() mutable {
+          const profile::CaseScope worker_case(case_index);
           return finish_case(suite, c, img, references, options, std::move(r));
         });
         break;
       case Mode::bless:
-        pending = std::async(std::launch::async,
-                             [&suite, &c, &options, &provenance, img = std::move(image), r = std::move(result)]() mutable {
+        pending = std::async(std::launch::async, [&suite, &c, &options, &provenance, case_index,
+                                                  img = std::move(image), r = std::move(result)]() mutable {
+                               const profile::CaseScope worker_case(case_index);
                                try {
                                  return bless_case(suite, c, img, options, provenance, r);
                                } catch (const Error& e) {
@@ -342,7 +360,9 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
                              });
         break;
       case Mode::render:
-        pending = std::async(std::launch::async, [&c, &options, img = std::move(image), r = std::move(result)]() mutable {
+        pending = std::async(std::launch::async, [&c, &options, case_index, img = std::move(image),
+                                                  r = std::move(result)]() mutable {
+          const profile::CaseScope worker_case(case_index);
           try {
             const std::string path = output_file(options.out_dir, c.name, ".png").string();
             WriteOptions w;
@@ -371,6 +391,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
         state.erase(c.name);
       }
     }
+    const profile::Scope timed(profile::Stage::report);
     write_text_atomically(state_path, state.dump(2) + "\n");
   }
   std::fprintf(options.console, "%s\n", report::summary_line(run).c_str());
@@ -378,6 +399,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
 }
 
 void write_reports(const report::RunResults& results, const fs::path& out_dir) {
+  const profile::Scope timed(profile::Stage::report);
   ensure_dir(out_dir);
   report::write_results((out_dir / "results.json").string(), results);
   report::write_junit((out_dir / "junit.xml").string(), results);

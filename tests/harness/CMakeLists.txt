@@ -7,8 +7,9 @@ gooch_add_test_binary(harness GL
     render/line_pass_test.cpp
     render/lighting_binding_test.cpp
     cli/cli_test.cpp
+    cli/profile_test.cpp
   LIBS gooch_render gooch_image_io)
-target_compile_definitions(harness_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>")
+target_compile_definitions(harness_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>" GOOCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(harness_tests gooch)
 
 # The image commands (compare, check --images) end to end through the gooch
