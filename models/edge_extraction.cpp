@@ -4,13 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+
+#include <optional>
+
+#include "harness/core/profile.h"
+#include "models/mesh_adjacency.h"
 
 namespace gooch::models {
 
 EdgeClassification classify_edges(const Mesh& mesh, const EdgeOptions& options) {
   EdgeClassification out;
-  const std::vector<std::uint32_t> classes = position_classes(mesh.positions, options.weld_tolerance);
+  std::optional<profile::Scope> timed(std::in_place, profile::Stage::weld_adjacency);
+  std::vector<std::uint32_t> classes = position_classes(mesh.positions, options.weld_tolerance);
   // Welded vertex numbering: representatives in first-seen order.
   std::vector<std::uint32_t> welded(mesh.positions.size(), UINT32_MAX);
   for (std::uint32_t i = 0; i < mesh.positions.size(); ++i) {
@@ -21,78 +26,71 @@ EdgeClassification classify_edges(const Mesh& mesh, const EdgeOptions& options) 
     }
     welded[i] = welded[rep];
   }
+  classes = {};
 
-  struct Occurrence {
-    std::uint32_t face;
-    std::uint32_t original_a, original_b;  // the mesh's vertices at the edge's a and b ends
-  };
-  std::unordered_map<std::uint64_t, std::uint32_t> edge_of;
-  std::vector<std::array<Occurrence, 2>> occurrences;
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    const std::array<std::uint32_t, 3> original{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
-    const std::array<std::uint32_t, 3> f{welded[original[0]], welded[original[1]], welded[original[2]]};
+  // Faces over welded vertices; zero-area ones have no orientation to compare.
+  const std::size_t triangles = mesh.triangle_count();
+  std::vector<std::uint32_t> source;  // the mesh's triangle of each face
+  source.reserve(triangles);
+  out.faces.reserve(triangles);
+  out.face_normals.reserve(triangles);
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const std::array<std::uint32_t, 3> f{welded[mesh.indices[3 * t]], welded[mesh.indices[3 * t + 1]],
+                                         welded[mesh.indices[3 * t + 2]]};
     if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) continue;
     const glm::dvec3 pa(out.positions[f[0]]), pb(out.positions[f[1]]), pc(out.positions[f[2]]);
     const glm::dvec3 cross = glm::cross(pb - pa, pc - pa);
     const double len = glm::length(cross);
-    if (!(len > 0.0)) continue;  // zero area: no orientation to compare
-    const std::uint32_t face = std::uint32_t(out.faces.size());
+    if (!(len > 0.0)) continue;
     out.faces.push_back(f);
     out.face_normals.push_back(cross / len);
-    for (int k = 0; k < 3; ++k) {
-      std::uint32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % 3)];
-      std::uint32_t oa = original[std::size_t(k)], ob = original[std::size_t((k + 1) % 3)];
-      if (a > b) {
-        std::swap(a, b);
-        std::swap(oa, ob);
-      }
-      const std::uint64_t key = (std::uint64_t(a) << 32) | b;
-      auto [it, inserted] = edge_of.emplace(key, std::uint32_t(out.edges.size()));
-      if (inserted) {
-        Edge e;
-        e.a = a;
-        e.b = b;
-        out.edges.push_back(e);
-        occurrences.emplace_back();
-      }
-      Edge& e = out.edges[it->second];
-      if (e.face_count < 2) {
-        e.faces[e.face_count] = face;
-        occurrences[it->second][e.face_count] = {face, oa, ob};
-      }
-      ++e.face_count;
-    }
+    source.push_back(std::uint32_t(t));
   }
+  welded = {};
 
+  const HalfEdgeBuckets buckets = sort_half_edges(out.faces, std::uint32_t(out.positions.size()));
+  timed.emplace(profile::Stage::edge_classification);
   const double crease_cos = std::cos(options.crease_angle_degrees * 3.14159265358979323846 / 180.0);
   const double split_cos = std::cos(options.split_normal_degrees * 3.14159265358979323846 / 180.0);
   const bool have_normals = mesh.normals.size() == mesh.positions.size();
-  for (std::uint32_t i = 0; i < out.edges.size(); ++i) {
-    Edge& e = out.edges[i];
+  // The mesh's own vertex at the welded end `end` (lower or upper) of half-edge h.
+  const auto original = [&](std::uint32_t h, std::uint32_t end) {
+    const std::uint32_t k = h % 3, t = source[h / 3];
+    const std::uint32_t at = out.faces[h / 3][k] == end ? k : (k + 1) % 3;
+    return mesh.indices[3 * std::size_t(t) + at];
+  };
+  const auto differ = [&](std::uint32_t u, std::uint32_t v) {
+    return u != v && double(glm::dot(mesh.normals[u], mesh.normals[v])) < split_cos;
+  };
+  out.edges.reserve(buckets.edge_count);
+  out.manifold_edges.reserve(buckets.edge_count);
+  for_each_edge(buckets, [&](std::uint32_t a, std::uint32_t b, std::span<const std::uint64_t> half_edges) {
+    const std::uint32_t i = std::uint32_t(out.edges.size());
+    Edge& e = out.edges.emplace_back();
+    e.a = a;
+    e.b = b;
+    e.face_count = std::uint32_t(half_edges.size());
+    const std::uint32_t h0 = std::uint32_t(half_edges[0]);
+    e.faces[0] = h0 / 3;
     if (e.face_count == 1) {
       out.boundary_edges.push_back(i);
-      continue;
+      return;
     }
+    const std::uint32_t h1 = std::uint32_t(half_edges[1]);
+    e.faces[1] = h1 / 3;
     if (e.face_count > 2) {
       ++out.non_manifold_edge_count;
       out.crease_edges.push_back(i);
-      continue;
+      return;
     }
     out.manifold_edges.push_back(i);
-    const glm::dvec3& n0 = out.face_normals[e.faces[0]];
-    const glm::dvec3& n1 = out.face_normals[e.faces[1]];
-    e.dihedral_crease = glm::dot(n0, n1) < crease_cos;
+    e.dihedral_crease = glm::dot(out.face_normals[e.faces[0]], out.face_normals[e.faces[1]]) < crease_cos;
     if (have_normals) {
-      const Occurrence& o0 = occurrences[i][0];
-      const Occurrence& o1 = occurrences[i][1];
-      const auto differ = [&](std::uint32_t u, std::uint32_t v) {
-        return u != v && double(glm::dot(mesh.normals[u], mesh.normals[v])) < split_cos;
-      };
-      e.normals_split = differ(o0.original_a, o1.original_a) && differ(o0.original_b, o1.original_b);
+      e.normals_split = differ(original(h0, a), original(h1, a)) && differ(original(h0, b), original(h1, b));
     }
     if (e.dihedral_crease || e.normals_split) out.crease_edges.push_back(i);
     if (e.normals_split && !e.dihedral_crease) ++out.split_normal_edge_count;
-  }
+  });
   return out;
 }
 
@@ -105,6 +103,7 @@ ViewPoint to_object_space(const ViewPoint& world, const glm::dmat4& model) {
 }
 
 EdgeSegments extract_edges(const EdgeClassification& edges, const ViewPoint& view) {
+  const profile::Scope timed(profile::Stage::silhouettes);
   // Facing once per face: front when the eye is on the side the normal points to.
   std::vector<bool> front(edges.faces.size());
   for (std::size_t f = 0; f < edges.faces.size(); ++f) {

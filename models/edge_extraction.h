@@ -5,8 +5,8 @@
 // along the edge) and silhouettes (an edge between a front-facing and a
 // back-facing face, found per view on the CPU).
 //
-// Adjacency is built once per mesh, over positions welded within a
-// tolerance, so split normals (two vertices at one point) do not look like
+// Adjacency is built once per mesh (models/mesh_adjacency.h: linear in the
+// triangle count), over positions welded within a tolerance, so split normals (two vertices at one point) do not look like
 // boundaries. An edge with more than two faces (non-manifold) is counted and
 // drawn as a crease: it cannot be a silhouette or a boundary in the usual
 // sense, and illustrators would draw it.
@@ -45,7 +45,7 @@ struct EdgeClassification {
   std::vector<glm::vec3> positions;                   // welded
   std::vector<std::array<std::uint32_t, 3>> faces;    // over welded vertices, zero-area faces left out
   std::vector<glm::dvec3> face_normals;               // unit
-  std::vector<Edge> edges;
+  std::vector<Edge> edges;                            // ordered by (a, b)
   std::vector<std::uint32_t> boundary_edges;          // indices into edges
   std::vector<std::uint32_t> crease_edges;            // dihedral, split-normal or non-manifold
   std::vector<std::uint32_t> manifold_edges;          // exactly two faces: silhouette candidates

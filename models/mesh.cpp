@@ -6,9 +6,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <limits>
 #include <sstream>
-#include <unordered_map>
+#include <span>
 
 #include "harness/core/error.h"
+#include "models/mesh_adjacency.h"
 
 namespace gooch::models {
 
@@ -31,105 +32,6 @@ std::string vec_text(const glm::vec3& v) {
 }
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-// A uniform grid hash over positions: each point is compared only with the
-// representatives in its own and the 26 neighbouring cells, so welding is
-// linear in the vertex count. (Neither assimp's SpatialSort nor another Debian
-// library offers this on our own Mesh without a copy into its types.)
-// The cells live in one flat open-addressing table, each holding a chain of
-// its representatives in insertion order through `next_`: the same cells,
-// visited in the same order, as a map of per-cell vectors would give, without
-// an allocation per cell (that map cost 8 us a vertex on a 2M-vertex mesh,
-// measured).
-class WeldGrid {
- public:
-  WeldGrid(const std::vector<glm::vec3>& positions, float tolerance) : tolerance_(tolerance) {
-    float extent = 0.0f;
-    for (const glm::vec3& p : positions) extent = std::max({extent, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    // Cells no smaller than 1e-7 of the model's extent keep the integer cell
-    // coordinates far from overflow even at zero tolerance.
-    cell_ = std::max(tolerance, 1e-7f * (1.0f + extent));
-    std::size_t capacity = 16;
-    while (capacity < 2 * positions.size()) capacity *= 2;  // at most half full
-    slots_.assign(capacity, Slot{});
-    mask_ = capacity - 1;
-    next_.assign(positions.size(), kNone);
-  }
-
-  // Calls visit(candidate) for every representative near p until it returns true.
-  // A neighbouring cell is skipped when p lies farther than the tolerance
-  // from the face they share: nothing in it can be near, so the result is
-  // the same as visiting all 27, with one or two probes for most points.
-  template <typename Visit>
-  bool find(const glm::vec3& p, Visit&& visit) const {
-    const std::array<std::int64_t, 3> c = cell(p);
-    std::array<std::array<bool, 3>, 3> reach{};  // [axis][d + 1]
-    const double margin = double(tolerance_) + 1e-6 * double(cell_);
-    for (int a = 0; a < 3; ++a) {
-      const double lo = double(c[std::size_t(a)]) * double(cell_), v = double(p[a]);
-      reach[std::size_t(a)] = {v - lo <= margin, true, lo + double(cell_) - v <= margin};
-    }
-    for (std::int64_t dz = -1; dz <= 1; ++dz) {
-      if (!reach[2][std::size_t(dz + 1)]) continue;
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        if (!reach[1][std::size_t(dy + 1)]) continue;
-        for (std::int64_t dx = -1; dx <= 1; ++dx) {
-          if (!reach[0][std::size_t(dx + 1)]) continue;
-          const Slot& slot = slots_[probe(key({c[0] + dx, c[1] + dy, c[2] + dz}))];
-          for (std::uint32_t candidate = slot.head; candidate != kNone; candidate = next_[candidate]) {
-            if (visit(candidate)) return true;
-          }
-        }
-      }
-    }
-    return false;
-  }
-
-  void insert(const glm::vec3& p, std::uint32_t index) {
-    const std::uint64_t k = key(cell(p));
-    Slot& slot = slots_[probe(k)];
-    if (slot.head == kNone) {
-      slot = {k, index, index};
-    } else {
-      next_[slot.tail] = index;
-      slot.tail = index;
-    }
-  }
-  bool near(const glm::vec3& a, const glm::vec3& b) const { return glm::distance(a, b) <= tolerance_; }
-
- private:
-  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-  struct Slot {
-    std::uint64_t key = 0;
-    std::uint32_t head = kNone, tail = kNone;  // head == kNone: empty
-  };
-
-  // The slot holding `k`, or the empty one where it would go (linear probing).
-  std::size_t probe(std::uint64_t k) const {
-    std::uint64_t h = k + 0x9e3779b97f4a7c15ull;  // splitmix64's finaliser: keys of neighbouring cells spread
-    h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
-    h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
-    h ^= h >> 31;
-    for (std::size_t i = std::size_t(h) & mask_;; i = (i + 1) & mask_) {
-      if (slots_[i].head == kNone || slots_[i].key == k) return i;
-    }
-  }
-  std::array<std::int64_t, 3> cell(const glm::vec3& p) const {
-    return {std::int64_t(std::floor(double(p.x) / double(cell_))), std::int64_t(std::floor(double(p.y) / double(cell_))),
-            std::int64_t(std::floor(double(p.z) / double(cell_)))};
-  }
-  static std::uint64_t key(const std::array<std::int64_t, 3>& c) {
-    // 21 bits a coordinate: cells repeat only beyond 2^21 cells, where a
-    // collision merely costs a distance test.
-    const auto bits = [](std::int64_t v) { return std::uint64_t(v) & ((std::uint64_t(1) << 21) - 1); };
-    return bits(c[0]) | (bits(c[1]) << 21) | (bits(c[2]) << 42);
-  }
-  float tolerance_;
-  float cell_;
-  std::vector<Slot> slots_;
-  std::size_t mask_ = 0;
-  std::vector<std::uint32_t> next_;  // the representative inserted after this one in its cell
-};
 
 glm::dvec3 face_cross(const Mesh& m, std::size_t t) {
   const glm::dvec3 a(m.positions[m.indices[3 * t]]), b(m.positions[m.indices[3 * t + 1]]),
@@ -199,37 +101,14 @@ std::size_t drop_degenerate_triangles(Mesh& mesh, double relative_area) {
 }
 
 std::vector<std::uint32_t> position_classes(const std::vector<glm::vec3>& positions, float tolerance) {
-  WeldGrid grid(positions, tolerance);
-  std::vector<std::uint32_t> classes(positions.size());
-  for (std::uint32_t i = 0; i < positions.size(); ++i) {
-    std::uint32_t found = i;
-    grid.find(positions[i], [&](std::uint32_t c) {
-      if (!grid.near(positions[c], positions[i])) return false;
-      found = c;
-      return true;
-    });
-    classes[i] = found;
-    if (found == i) grid.insert(positions[i], i);
-  }
-  return classes;
+  return weld_by_position(positions, tolerance);
 }
 
 std::size_t weld_vertices(Mesh& mesh, const WeldOptions& options) {
   const bool with_normals = options.keep_split_normals && mesh.normals.size() == mesh.positions.size();
   const float min_cos = std::cos(glm::radians(options.normal_tolerance_degrees));
-  WeldGrid grid(mesh.positions, options.tolerance);
-  std::vector<std::uint32_t> remap(mesh.positions.size());
-  for (std::uint32_t i = 0; i < mesh.positions.size(); ++i) {
-    std::uint32_t found = i;
-    grid.find(mesh.positions[i], [&](std::uint32_t c) {
-      if (!grid.near(mesh.positions[c], mesh.positions[i])) return false;
-      if (with_normals && glm::dot(mesh.normals[c], mesh.normals[i]) < min_cos) return false;
-      found = c;
-      return true;
-    });
-    remap[i] = found;
-    if (found == i) grid.insert(mesh.positions[i], i);
-  }
+  const std::vector<std::uint32_t> remap =
+      weld_by_position(mesh.positions, options.tolerance, with_normals ? &mesh.normals : nullptr, min_cos);
   // Compact: keep representatives that a triangle uses, in first-use order.
   constexpr std::uint32_t unused = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> compact(mesh.positions.size(), unused);
@@ -284,9 +163,15 @@ void compute_crease_normals(Mesh& mesh, double crease_angle_degrees, float weld_
     const double len = glm::length(weighted[t]);
     unit[t] = len > 0.0 ? weighted[t] / len : glm::dvec3(0.0);
   }
-  // Corners grouped by position class.
-  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> corners_at;
-  for (std::uint32_t c = 0; c < mesh.indices.size(); ++c) corners_at[classes[mesh.indices[c]]].push_back(c);
+  // Corners grouped by position class, in corner order (a counting sort).
+  std::vector<std::uint32_t> class_begin(mesh.positions.size() + 1, 0);
+  for (std::uint32_t index : mesh.indices) ++class_begin[std::size_t(classes[index]) + 1];
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) class_begin[v + 1] += class_begin[v];
+  std::vector<std::uint32_t> grouped(mesh.indices.size());
+  {
+    std::vector<std::uint32_t> fill(class_begin.begin(), class_begin.end() - 1);
+    for (std::uint32_t c = 0; c < mesh.indices.size(); ++c) grouped[fill[classes[mesh.indices[c]]]++] = c;
+  }
 
   const double min_cos = std::cos(glm::radians(crease_angle_degrees));
   std::vector<glm::vec3> positions, normals;
@@ -297,7 +182,7 @@ void compute_crease_normals(Mesh& mesh, double crease_angle_degrees, float weld_
     const std::uint32_t cls = classes[mesh.indices[first]];
     if (done[cls]) continue;
     done[cls] = true;
-    const std::vector<std::uint32_t>& corners = corners_at[cls];
+    const std::span<const std::uint32_t> corners(grouped.data() + class_begin[cls], grouped.data() + class_begin[cls + 1]);
     const std::size_t start = positions.size();
     for (std::uint32_t c : corners) {
       const glm::dvec3& own = unit[c / 3];

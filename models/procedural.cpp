@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
 #include <numbers>
 #include <sstream>
 #include <string>
 
 #include "harness/core/error.h"
+#include "models/mesh_adjacency.h"
 
 namespace gooch::models {
 
@@ -102,25 +102,33 @@ Mesh icosphere(int subdivisions) {
                                                   {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
                                                   {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   for (int s = 0; s < subdivisions; ++s) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
-    const auto midpoint = [&](std::uint32_t i, std::uint32_t j) {
-      const auto key = std::minmax(i, j);
-      const auto it = midpoints.find(key);
-      if (it != midpoints.end()) return it->second;
-      const glm::dvec3 p = glm::normalize(glm::dvec3(b.mesh.positions[i]) + glm::dvec3(b.mesh.positions[j]));
-      return midpoints[key] = b.vertex(p, p);
-    };
+    // One midpoint a edge, numbered in the order the loop over faces meets
+    // the edges (ab, bc, ca of each face), as a map of midpoints would.
+    const EdgeGroups edges = group_edges_in_face_order(faces, std::uint32_t(b.mesh.positions.size()));
+    const std::uint32_t base = std::uint32_t(b.mesh.positions.size());
+    b.mesh.positions.reserve(base + edges.size());
+    b.mesh.normals.reserve(base + edges.size());
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const std::uint32_t h = edges.first[e];
+      const std::array<std::uint32_t, 3>& f = faces[h / 3];
+      const glm::dvec3 p = glm::normalize(glm::dvec3(b.mesh.positions[f[h % 3]]) +
+                                          glm::dvec3(b.mesh.positions[f[(h % 3 + 1) % 3]]));
+      b.vertex(p, p);
+    }
     std::vector<std::array<std::uint32_t, 3>> next;
     next.reserve(faces.size() * 4);
-    for (const auto& f : faces) {
-      const std::uint32_t ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
-      next.push_back({f[0], ab, ca});
-      next.push_back({f[1], bc, ab});
-      next.push_back({f[2], ca, bc});
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const std::array<std::uint32_t, 3>& c = faces[f];
+      const std::uint32_t ab = base + edges.edge_of[3 * f], bc = base + edges.edge_of[3 * f + 1],
+                          ca = base + edges.edge_of[3 * f + 2];
+      next.push_back({c[0], ab, ca});
+      next.push_back({c[1], bc, ab});
+      next.push_back({c[2], ca, bc});
       next.push_back({ab, bc, ca});
     }
     faces = std::move(next);
   }
+  b.mesh.indices.reserve(3 * faces.size());
   for (const auto& f : faces) b.triangle(f[0], f[1], f[2]);
   return b.mesh;
 }

@@ -13,6 +13,7 @@
 
 #include "harness/cli/commands.h"
 #include "harness/core/error.h"
+#include "harness/core/process_memory.h"
 
 namespace {
 
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   // process with SIGXFSZ; ignored, the write fails with EFBIG and the atomic
   // writer reports it (exit 7) and leaves the old file in place.
   std::signal(SIGXFSZ, SIG_IGN);
+  keep_and_reuse_memory();  // page faults cost 30 us each on this project's machines (process_memory.h)
   use_project_shader_cache();
   CLI::App app{"gooch: the SIGGRAPH 98 non-photorealistic lighting models, rendered headless and checked"};
   app.require_subcommand(1);

@@ -5,4 +5,5 @@ gooch_add_test_binary(models NO_GL NO_OIIO
     procedural_test.cpp
     mesh_import_test.cpp
     edge_extraction_test.cpp
+    mesh_adjacency_test.cpp
   LIBS gooch_models)
