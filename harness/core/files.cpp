@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -204,7 +205,12 @@ bool already_holds(const fs::path& path, std::string_view bytes) {
 
 }  // namespace
 
-void write_file_atomically(const fs::path& path, std::string_view bytes) {
+struct DurableBatch::Pending {
+  fs::path temporary, target, dir;
+  Fd fd;
+};
+
+void write_file_atomically(const fs::path& path, std::string_view bytes, DurableBatch* batch) {
   const profile::Scope timed(profile::Stage::file_write);
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   sweep_once(dir);
@@ -242,6 +248,11 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
     data += n;
     left -= std::size_t(n);
   }
+  if (batch) {
+    // Durable at commit(): syncfs, fsync of this descriptor, rename.
+    batch->add({tmp, path, dir, std::move(fd)});
+    return;
+  }
   {
     const profile::Scope synced(profile::Stage::fsync);
     if (::fsync(fd.get()) != 0) fail("flushing to disk the temporary", errno);
@@ -249,6 +260,61 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
   if (::close(fd.release()) != 0) fail("closing the temporary", errno);
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail("renaming over the target the temporary", errno);
   sync_directory(dir, path);
+}
+
+DurableBatch::DurableBatch() = default;
+
+DurableBatch::~DurableBatch() {
+  const std::lock_guard lock(mutex_);
+  for (Pending& p : pending_) ::unlink(p.temporary.c_str());
+}
+
+std::size_t DurableBatch::pending() const {
+  const std::lock_guard lock(mutex_);
+  return pending_.size();
+}
+
+void DurableBatch::add(Pending p) {
+  const std::lock_guard lock(mutex_);
+  pending_.push_back(std::move(p));
+  if (pending_.size() >= kDurableBatchFiles) commit_locked();
+}
+
+void DurableBatch::commit() {
+  const std::lock_guard lock(mutex_);
+  commit_locked();
+}
+
+void DurableBatch::commit_locked() {
+  if (pending_.empty()) return;
+  std::vector<Pending> batch = std::move(pending_);
+  pending_.clear();
+  // Every failure: the temporaries not yet renamed go, their targets stay.
+  std::size_t renamed = 0;
+  const auto fail = [&](const Pending& p, const char* step, int err) {
+    for (std::size_t i = renamed; i < batch.size(); ++i) ::unlink(batch[i].temporary.c_str());
+    throw Error(ExitCode::output, p.target.string() + ": cannot write: " + os_error(err) + " (" + step + " " +
+                                      p.temporary.string() + ")");
+  };
+  {
+    const profile::Scope synced(profile::Stage::fsync);
+    (void)::syncfs(batch.front().fd.get());  // the means; each fsync below is the check
+    for (Pending& p : batch) {
+      if (::fsync(p.fd.get()) != 0) fail(p, "flushing to disk the temporary", errno);
+    }
+  }
+  for (Pending& p : batch) {
+    if (::close(p.fd.release()) != 0) fail(p, "closing the temporary", errno);
+  }
+  std::vector<std::pair<fs::path, fs::path>> dirs;  // folder, a target in it (for messages)
+  for (Pending& p : batch) {
+    if (::rename(p.temporary.c_str(), p.target.c_str()) != 0) fail(p, "renaming over the target the temporary", errno);
+    ++renamed;
+    if (std::find_if(dirs.begin(), dirs.end(), [&](const auto& d) { return d.first == p.dir; }) == dirs.end()) {
+      dirs.emplace_back(p.dir, p.target);
+    }
+  }
+  for (const auto& [dir, target] : dirs) sync_directory(dir, target);
 }
 
 std::string read_input_file(const fs::path& path, std::uint64_t max_bytes, std::string_view what) {

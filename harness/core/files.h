@@ -14,10 +14,13 @@
 // FIFO, /dev/zero, a socket or a directory given as an input is refused at
 // once instead of hanging the command or reading until memory runs out.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <mutex>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace gooch {
 
@@ -41,7 +44,56 @@ namespace gooch {
 // untouched and removes the temporary. Throws gooch::Error(ExitCode::output):
 //   "out/a.png: cannot write: No space left on device (writing the temporary
 //    out/.a.png.tmp-1234-0)".
-void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+class DurableBatch;
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes, DurableBatch* batch = nullptr);
+
+// Many files made durable together (a check's report images): each write
+// goes to its temporary as above, every write and the close checked, but
+// its fsync and its rename wait for a commit, which makes the pending files
+// durable at once, in this order:
+//   1. syncfs() on their file system: one journal commit writes every
+//      pending file's data, where one fsync a file costs a commit each;
+//   2. fsync of each temporary, now cheap, which reports a write-back error
+//      of that very file (syncfs may fail for another file of the file
+//      system: it is only the means, fsync the check);
+//   3. the renames over the targets, then one fsync a folder.
+// A batch commits itself whenever it holds kDurableBatchFiles files, on the
+// thread that adds the last one (check's worker, so the commits overlap the
+// rendering), and commit() makes the rest durable. Measured on the paper
+// suite checked into a fresh folder (42 reference copies; 5 runs
+// interleaved, 2-core VM at load 7-9): fsync time of the run 360-680 ms one
+// file at a time, 130-210 ms in batches of 16, 150-240 ms in one batch at
+// the end; on the critical path (the main thread's fsyncs plus its wait for
+// the worker) medians 125, 128 and 233 ms: one batch at the end is all on
+// the critical path, batches of 16 keep the saving off it.
+// So a target is replaced only by bytes already on disk (a crash before the
+// commit leaves the old targets and stale temporaries, which the next run
+// removes), and nothing in the batch may be reported as written before
+// commit() returns. Any failure throws gooch::Error(ExitCode::output) naming
+// the file, as write_file_atomically does; the files not yet renamed keep
+// their old contents. The destructor of an uncommitted batch removes its
+// temporaries and leaves every target as it was. Thread-safe: a worker
+// thread may write while another commits.
+inline constexpr std::size_t kDurableBatchFiles = 16;
+
+class DurableBatch {
+ public:
+  DurableBatch();
+  ~DurableBatch();
+  DurableBatch(const DurableBatch&) = delete;
+  DurableBatch& operator=(const DurableBatch&) = delete;
+
+  void commit();
+  std::size_t pending() const;
+
+ private:
+  friend void write_file_atomically(const std::filesystem::path&, std::string_view, DurableBatch*);
+  struct Pending;
+  void add(Pending p);
+  void commit_locked();
+  mutable std::mutex mutex_;
+  std::vector<Pending> pending_;
+};
 
 // The same for text output (reports, provenance, state).
 inline void write_text_atomically(const std::filesystem::path& path, std::string_view text) {

@@ -93,22 +93,24 @@ bool png_path(const std::string& path) {
   return ext == ".png";
 }
 
-void write_bytes(const std::string& path, const std::vector<unsigned char>& bytes) {
-  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+void write_bytes(const std::string& path, const std::vector<unsigned char>& bytes, DurableBatch* batch) {
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), batch);
 }
 
 }  // namespace
 
-void write_image(const std::string& path, const ImageF& image, const WriteOptions& options) {
+void write_image(const std::string& path, const ImageF& image, const WriteOptions& options, DurableBatch* batch) {
   const profile::Scope timed(profile::Stage::encode);  // the write inside is charged to its own stages
   write_bytes(path, png_path(path) ? png::encode(path, image, options)
-                                   : image_backend().encode_float(path, image, options));
+                                   : image_backend().encode_float(path, image, options),
+              batch);
 }
 
-void write_image(const std::string& path, const Image8& image, const WriteOptions& options) {
+void write_image(const std::string& path, const Image8& image, const WriteOptions& options, DurableBatch* batch) {
   const profile::Scope timed(profile::Stage::encode);
   write_bytes(path, png_path(path) ? png::encode(path, image, options)
-                                   : image_backend().encode_8bit(path, image, options));
+                                   : image_backend().encode_8bit(path, image, options),
+              batch);
 }
 
 namespace {

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/core/files.h"
 #include "harness/image/image.h"
 
 namespace gooch {
@@ -42,8 +43,12 @@ struct WriteOptions {
 // (harness/core/files.h): a reader never sees a half-written image, a failed
 // write (a full disk) leaves the old file intact and throws
 // ExitCode::output naming the file and the OS error.
-void write_image(const std::string& path, const ImageF& image, const WriteOptions& options = {});
-void write_image(const std::string& path, const Image8& image, const WriteOptions& options = {});
+// With `batch`, the file is durable and in place only after batch->commit()
+// (files.h: DurableBatch).
+void write_image(const std::string& path, const ImageF& image, const WriteOptions& options = {},
+                 DurableBatch* batch = nullptr);
+void write_image(const std::string& path, const Image8& image, const WriteOptions& options = {},
+                 DurableBatch* batch = nullptr);
 
 // What a file holds, as its header says.
 struct ImageFileInfo {

@@ -50,6 +50,7 @@ WriteOptions report_png() {
 // PNG can declare 16384x16384, which would be decoded first otherwise).
 // nullopt when the sizes agree.
 std::optional<compare::CompareResults> header_size_mismatch(const suite::CaseSpec& spec) {
+  const profile::Scope timed(profile::Stage::reference_decode);  // the header only
   const ImageFileInfo h = read_image_info(spec.reference.string());
   if (h.width == spec.width && h.height == spec.height) return std::nullopt;
   compare::CompareResults r;
@@ -62,10 +63,11 @@ std::optional<compare::CompareResults> header_size_mismatch(const suite::CaseSpe
 }
 
 // Compares one rendered case against its expected image and writes the
-// images the report shows. Runs on the worker thread.
+// images the report shows, into `batch` (durable when run_suite commits it,
+// before it returns). Runs on the worker thread.
 report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec& spec, const ImageF& actual,
                                const ReferenceSource& references, const RunOptions& options,
-                               report::CaseResult result) {
+                               report::CaseResult result, DurableBatch* batch) {
   const auto t0 = std::chrono::steady_clock::now();
   const profile::Scope timed(profile::Stage::compare);  // what no inner stage (decode, encode, write) takes
   const fs::path images = options.out_dir / "images";
@@ -80,7 +82,7 @@ report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec&
         result.status = report::to_status(compare::judge(*mismatch, spec.tolerance, &why));
         result.message = why;
         result.metrics = *mismatch;
-        write_image((images / (stem + ".actual.png")).string(), actual, report_png());
+        write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
         result.images["actual"] = "images/" + stem + ".actual.png";
         result.compare_ms = ms_since(t0);
         return result;
@@ -89,7 +91,7 @@ report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec&
     if (!references(spec, expected, label)) {
       result.status = Status::missing_reference;
       result.message = "no reference image: " + label + " (run gooch bless to create it)";
-      write_image((images / (stem + ".actual.png")).string(), actual, report_png());
+      write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
       result.images["actual"] = "images/" + stem + ".actual.png";
       result.compare_ms = ms_since(t0);
       return result;
@@ -107,26 +109,26 @@ report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec&
     // is a file, else encode it.
     const fs::path ref_copy = images / (stem + ".reference.png");
     if (label == spec.reference.string() && spec.reference.extension() == ".png") {
-      write_file_atomically(ref_copy, read_input_file(spec.reference, kMaxImageFileBytes, "reference image"));
+      write_file_atomically(ref_copy, read_input_file(spec.reference, kMaxImageFileBytes, "reference image"), batch);
     } else {
-      write_image(ref_copy.string(), expected, report_png());
+      write_image(ref_copy.string(), expected, report_png(), batch);
     }
     result.images["reference"] = "images/" + stem + ".reference.png";
     const bool failed = result.status != Status::pass;
     if (failed || options.write_all_images) {
-      write_image((images / (stem + ".actual.png")).string(), actual, report_png());
+      write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
       result.images["actual"] = "images/" + stem + ".actual.png";
     }
     if (failed && !metrics.size_mismatch) {
       write_image((images / (stem + ".diff.png")).string(), compare::difference_image(actual, expected),
-                  report_png());
+                  report_png(), batch);
       write_image((images / (stem + ".mask.png")).string(), compare::error_mask(actual, expected, tolerance),
-                  report_png());
+                  report_png(), batch);
       result.images["diff"] = "images/" + stem + ".diff.png";
       result.images["mask"] = "images/" + stem + ".mask.png";
     }
     if (want_flip && !flip_map.empty() && (failed || options.write_all_images)) {
-      write_image((images / (stem + ".flip.png")).string(), compare::magma(flip_map), report_png());
+      write_image((images / (stem + ".flip.png")).string(), compare::magma(flip_map), report_png(), batch);
       result.images["flip"] = "images/" + stem + ".flip.png";
     }
   } catch (const Error& e) {
@@ -276,6 +278,11 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   }
   std::map<std::string, std::pair<std::string, std::string>> hashes;  // case -> {inputs, reference}
 
+  // The report's images are made durable in batches (files.h: one syncfs
+  // and cheap fsyncs instead of two fsyncs an image): the worker commits
+  // each 16 as it writes them, and the rest are committed after the last
+  // case, before run_suite returns and anything says the report exists.
+  DurableBatch report_images;
   report::ConsoleProgress console(options.console, int(cases.size()));
   std::future<report::CaseResult> pending;
   const auto collect = [&]() {
@@ -339,10 +346,10 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
     const suite::CaseSpec& c = *spec;
     switch (options.mode) {
       case Mode::check:
-        pending = std::async(std::launch::async, [&suite, &c, &references, &options, case_index,
+        pending = std::async(std::launch::async, [&suite, &c, &references, &options, &report_images, case_index,
                                                   img = std::move(image), r = std::move(result)]() mutable {
           const profile::CaseScope worker_case(case_index);
-          return finish_case(suite, c, img, references, options, std::move(r));
+          return finish_case(suite, c, img, references, options, std::move(r), &report_images);
         });
         break;
       case Mode::bless:
@@ -382,6 +389,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
     }
   }
   collect();
+  report_images.commit();
   if (incremental) {
     for (const report::CaseResult& c : run.cases) {
       const auto h = hashes.find(c.name);

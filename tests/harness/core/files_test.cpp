@@ -92,6 +92,74 @@ TEST_F(Files, IdenticalBytesAreNotRewrittenButEqualSizedOnesAre) {
   EXPECT_EQ(slurp(target), "abd");
 }
 
+// A batch: nothing replaced before its commit, everything after; every
+// kDurableBatchFiles files it commits itself; an uncommitted batch leaves
+// the old files and no temporaries.
+TEST_F(Files, ABatchReplacesItsTargetsOnlyWhenCommitted) {
+  put(dir / "a.png", "old a");
+  DurableBatch batch;
+  write_file_atomically(dir / "a.png", "new a", &batch);
+  write_file_atomically(dir / "b.png", "new b", &batch);
+  EXPECT_EQ(slurp(dir / "a.png"), "old a");
+  EXPECT_FALSE(fs::exists(dir / "b.png"));
+  EXPECT_EQ(batch.pending(), 2u);
+  EXPECT_EQ(temporaries().size(), 2u);
+  batch.commit();
+  EXPECT_EQ(batch.pending(), 0u);
+  EXPECT_EQ(slurp(dir / "a.png"), "new a");
+  EXPECT_EQ(slurp(dir / "b.png"), "new b");
+  EXPECT_TRUE(temporaries().empty());
+}
+
+TEST_F(Files, ABatchCommitsItselfEachTimeItIsFull) {
+  DurableBatch batch;
+  const std::size_t n = 2 * kDurableBatchFiles + 3;
+  for (std::size_t i = 0; i < n; ++i) {
+    write_file_atomically(dir / ("f" + std::to_string(i)), "bytes " + std::to_string(i), &batch);
+    EXPECT_EQ(batch.pending(), (i + 1) % kDurableBatchFiles) << i;
+  }
+  EXPECT_EQ(slurp(dir / "f0"), "bytes 0");
+  EXPECT_FALSE(fs::exists(dir / ("f" + std::to_string(n - 1))));
+  batch.commit();
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(slurp(dir / ("f" + std::to_string(i))), "bytes " + std::to_string(i));
+  EXPECT_TRUE(temporaries().empty());
+}
+
+TEST_F(Files, AnUncommittedBatchLeavesTheOldFilesAndNoTemporaries) {
+  put(dir / "ref.png", "the old, good file");
+  {
+    DurableBatch batch;
+    write_file_atomically(dir / "ref.png", "never committed", &batch);
+    write_file_atomically(dir / "new.png", "never committed", &batch);
+  }
+  EXPECT_EQ(slurp(dir / "ref.png"), "the old, good file");
+  EXPECT_FALSE(fs::exists(dir / "new.png"));
+  EXPECT_TRUE(temporaries().empty());
+}
+
+TEST_F(Files, ABatchedWriteCutShortFailsAtOnceAndKeepsTheOldFile) {
+  const fs::path target = dir / "ref.png";
+  put(target, "the old, good file");
+  DurableBatch batch;
+  write_file_atomically(dir / "small.png", "fits", &batch);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit old_limit{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  rlimit limit = old_limit;
+  limit.rlim_cur = 4096;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &limit), 0);
+  const auto [code, message] = error_of([&] { write_file_atomically(target, std::string(10000, 'x'), &batch); });
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(code, ExitCode::output) << message;
+  EXPECT_NE(message.find(target.string() + ": cannot write: File too large"), std::string::npos) << message;
+  EXPECT_EQ(batch.pending(), 1u) << "the failed file is not pending";
+  batch.commit();
+  EXPECT_EQ(slurp(target), "the old, good file");
+  EXPECT_EQ(slurp(dir / "small.png"), "fits");
+  EXPECT_TRUE(temporaries().empty());
+}
+
 // A link planted where an output goes is replaced, never written through:
 // the file it points to stays as it was, whatever the bytes.
 TEST_F(Files, ASymbolicLinkAtTheTargetIsReplacedNotFollowed) {
