@@ -69,6 +69,9 @@ int main(int argc, char** argv) {
   add(&cli::add_bench_command, "bench", "Time each quality knob of the cases against floors and the ground truth; plot");
   add(&cli::add_report_command, "report", "Work with results files (merge shards)");
   add(&cli::add_stress_command, "stress", "Numerical stress: lighting models on degenerate inputs, extreme geometry (exit 0 pass, 2 fail)");
+  add(&cli::add_shader_info_command, "shader-info",
+      "Compile your own vertex and fragment shaders (with their includes) and list their active attributes, "
+      "uniforms and outputs, for a suite's bindings");
   add(&cli::add_sample_command, "sample", "Render the sample scene (a Lambert sphere) to an image");
 
   try {

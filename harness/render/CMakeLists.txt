@@ -10,6 +10,7 @@ add_library(gooch_render STATIC
   line_pass.cpp
   backface_silhouette_pass.cpp
   lighting_binding.cpp
+  user_program.cpp
   shade_probe.cpp)
 gooch_target_defaults(gooch_render)
 gooch_embed_shaders(gooch_render)

@@ -36,3 +36,34 @@ void GpuMesh::draw() const {
 }
 
 }  // namespace gooch::render
+
+namespace gooch::render {
+
+void GpuMesh::draw_at(GLint position_location, GLint normal_location) const {
+  if (position_location == 0 && normal_location == 1) {
+    draw();
+    return;
+  }
+  auto it = other_layouts_.find({position_location, normal_location});
+  if (it == other_layouts_.end()) {
+    gl::VertexArray vao = gl::VertexArray::create();
+    glBindVertexArray(vao.id());
+    const auto attach = [](const gl::Buffer& buffer, GLint location) {
+      if (location < 0) return;
+      glBindBuffer(GL_ARRAY_BUFFER, buffer.id());
+      glEnableVertexAttribArray(GLuint(location));
+      glVertexAttribPointer(GLuint(location), 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    };
+    attach(positions_, position_location);
+    attach(normals_, normal_location);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.id());
+    glBindVertexArray(0);
+    gl::check_errors("a vertex array for a user program's attribute locations");
+    it = other_layouts_.emplace(std::pair(position_location, normal_location), std::move(vao)).first;
+  }
+  glBindVertexArray(it->second.id());
+  glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+}
+
+}  // namespace gooch::render

@@ -27,7 +27,12 @@ std::string info_log(GLuint object, bool is_program) {
   return std::string(log.data());
 }
 
-gl::Shader compile(GLenum stage, const std::string& source, const std::string& program, const char* stage_name) {
+std::string shown(const ProgramBuildOptions& options, const std::string& log, std::string_view stage) {
+  return options.name_files ? options.name_files(log, stage) : log;
+}
+
+gl::Shader compile(GLenum stage, const std::string& source, const std::string& program,
+                   const ProgramBuildOptions& options, const char* stage_name) {
   gl::Shader s = gl::Shader::create(stage);
   const char* text = source.c_str();
   glShaderSource(s.id(), 1, &text, nullptr);
@@ -35,29 +40,36 @@ gl::Shader compile(GLenum stage, const std::string& source, const std::string& p
   GLint ok = GL_FALSE;
   glGetShaderiv(s.id(), GL_COMPILE_STATUS, &ok);
   if (!ok) {
-    throw Error(ExitCode::internal, "glCompileShader(" + std::string(stage_name) + ") of program '" + program +
-                                        "' failed:\n" + info_log(s.id(), false));
+    throw Error(options.failure, "glCompileShader(" + std::string(stage_name) + ") of program '" + program +
+                                     "' failed:\n" + shown(options, info_log(s.id(), false), stage_name));
   }
   return s;
 }
 
 }  // namespace
 
-Program::Program(const ProgramSources& sources) : name_(sources.name) {
+Program::Program(const ProgramSources& sources, const ProgramBuildOptions& options) : name_(sources.name) {
   std::vector<gl::Shader> shaders;
-  shaders.push_back(compile(GL_VERTEX_SHADER, sources.vertex, name_, "vertex"));
+  shaders.push_back(compile(GL_VERTEX_SHADER, sources.vertex, name_, options, "vertex"));
   if (!sources.geometry.empty()) {
-    shaders.push_back(compile(GL_GEOMETRY_SHADER, sources.geometry, name_, "geometry"));
+    shaders.push_back(compile(GL_GEOMETRY_SHADER, sources.geometry, name_, options, "geometry"));
   }
-  shaders.push_back(compile(GL_FRAGMENT_SHADER, sources.fragment, name_, "fragment"));
+  shaders.push_back(compile(GL_FRAGMENT_SHADER, sources.fragment, name_, options, "fragment"));
   gl::ProgramObject program = gl::ProgramObject::create();
   for (const gl::Shader& s : shaders) glAttachShader(program.id(), s.id());
+  for (const auto& [name, location] : options.attribute_locations) {
+    glBindAttribLocation(program.id(), location, name.c_str());
+  }
+  for (const auto& [name, location] : options.output_locations) {
+    glBindFragDataLocation(program.id(), location, name.c_str());
+  }
   glLinkProgram(program.id());
   for (const gl::Shader& s : shaders) glDetachShader(program.id(), s.id());
   GLint ok = GL_FALSE;
   glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
   if (!ok) {
-    throw Error(ExitCode::internal, "glLinkProgram of program '" + name_ + "' failed:\n" + info_log(program.id(), true));
+    throw Error(options.failure,
+                "glLinkProgram of program '" + name_ + "' failed:\n" + shown(options, info_log(program.id(), true), "link"));
   }
   check_errors(("building program " + name_).c_str());
   program_ = std::move(program);

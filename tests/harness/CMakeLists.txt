@@ -6,10 +6,12 @@ gooch_add_test_binary(harness GL
     render/shader_source_test.cpp
     render/line_pass_test.cpp
     render/lighting_binding_test.cpp
+    render/user_program_test.cpp
     cli/cli_test.cpp
     cli/profile_test.cpp
   LIBS gooch_render gooch_image_io)
-target_compile_definitions(harness_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>" GOOCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(harness_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>" GOOCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GOOCH_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
 add_dependencies(harness_tests gooch)
 
 # The image commands (compare, check --images) end to end through the gooch
@@ -21,7 +23,7 @@ target_compile_definitions(cli_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>"
 add_dependencies(cli_tests gooch)
 
 # Further areas of harness/ with test binaries of their own.
-foreach(area core compare image_io report truth suite runner bench)
+foreach(area core compare image_io report truth scene suite runner bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

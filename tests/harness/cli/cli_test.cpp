@@ -96,5 +96,42 @@ TEST(GlCli, SampleWritesAnImage) {
   std::filesystem::remove(path);
 }
 
+
+// gooch shader-info: the interface of a user's program, as a suite binds it.
+TEST(GlCli, ShaderInfoListsTheActiveInterfaceInTextAndJson) {
+  const std::string dir = std::string(GOOCH_SOURCE_DIR_FALLBACK) + "/references/user-shaders/shaders/eye/";
+  const std::string args = "shader-info " + dir + "gooch.vert " + dir + "gooch.frag -I " + dir + "include";
+  const Result text = run_gooch(args);
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("location 2   vec3 a_normal"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("float u_material.blue"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("\"u_material.diffuse\" = \"?\"  # vec3"), std::string::npos) << text.out;
+  const Result json = run_gooch(args + " --json");
+  ASSERT_EQ(json.code, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  ASSERT_EQ(j["outputs"].size(), 2u);
+  EXPECT_EQ(j["outputs"][0]["name"], "o_color");
+  EXPECT_EQ(j["outputs"][1]["location"], 1);
+  EXPECT_EQ(j["fragment"]["files"].size(), 3u);
+  bool found = false;
+  for (const auto& u : j["uniforms"]) found = found || (u["name"] == "u_lightDirection" && u["type"] == "vec3");
+  EXPECT_TRUE(found) << j.dump(2);
+}
+
+TEST(GlCli, ShaderInfoOfABrokenShaderNamesTheFileAndLine) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("gooch-cli-shader-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "x.vert") << "#version 330 core\nin vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n";
+  std::ofstream(dir / "x.frag") << "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(1.0)\n}\n";
+  const Result r = run_gooch("shader-info " + (dir / "x.vert").string() + " " + (dir / "x.frag").string());
+  EXPECT_EQ(r.code, int(ExitCode::input)) << r.err;
+  EXPECT_NE(r.err.find("x.frag:5("), std::string::npos) << r.err;  // the missing ';' shows at the brace
+  const Result missing = run_gooch("shader-info " + (dir / "x.vert").string() + " " + (dir / "nope.frag").string());
+  EXPECT_EQ(missing.code, int(ExitCode::input)) << missing.err;
+  EXPECT_NE(missing.err.find("nope.frag"), std::string::npos) << missing.err;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gooch
