@@ -50,10 +50,19 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
   p.edge_classification = p.capsule_lines;
   p.target = {spec.width, spec.height, spec.color_format, scene::DepthFormat::d24, spec.samples};
   p.passes.push_back("clear to the background colour");
-  p.passes.push_back(std::string("surface: ") + p.model + (p.per_vertex ? " per vertex (Gouraud)" : " per pixel") +
-                     (p.stripe_table ? ", stripe table bound" : "") +
-                     (p.face_normal_fallback ? ", face-normal fallback"
-                                             : ", no normal fallback (normals cannot vanish)"));
+  if (spec.shader) {
+    // The user's program draws the surface as it is written; the model is
+    // what the truth renders and what it is judged against.
+    p.user_shader = spec.shader->describe();
+    p.stripe_table = false;
+    p.highlight_pass = false;
+    p.passes.push_back("surface: the user's shader " + p.user_shader + " (judged against " + p.model + ")");
+  } else {
+    p.passes.push_back(std::string("surface: ") + p.model + (p.per_vertex ? " per vertex (Gouraud)" : " per pixel") +
+                       (p.stripe_table ? ", stripe table bound" : "") +
+                       (p.face_normal_fallback ? ", face-normal fallback"
+                                               : ", no normal fallback (normals cannot vanish)"));
+  }
   if (p.highlight_pass) p.passes.push_back("highlights: second surface pass, blended");
   if (p.capsule_lines) {
     std::string l = "lines:";
@@ -114,6 +123,8 @@ CaseView case_view(const suite::CaseSpec& spec, const models::Mesh& mesh) {
     radius = std::max(radius, glm::length(glm::dvec3(v.model * glm::dvec4(glm::dvec3(p), 1.0)) - centre));
   }
   v.camera = scene::fit_camera(world, spec.camera, double(spec.width) / double(spec.height), radius);
+  v.center = centre;
+  v.radius = radius;
   v.light = spec.light ? *spec.light : scene::paper_light_direction(v.camera);
   return v;
 }
@@ -204,6 +215,38 @@ const render::Program& GlCaseRenderer::program(const suite::CaseSpec& spec, cons
   return it->second;
 }
 
+const render::UserProgram& GlCaseRenderer::user_program(const scene::UserShaderSpec& shader) {
+  const std::string key = shader.vertex_source.text + '\0' + shader.fragment_source.text + '\0' +
+                          shader.position_attribute + '\0' + shader.normal_attribute + '\0' + shader.output;
+  auto it = user_programs_.find(key);
+  if (it == user_programs_.end()) {
+    context_.make_current();
+    it = user_programs_.emplace(key, render::UserProgram(shader)).first;
+    ++counts_.programs_built;
+  }
+  return it->second;
+}
+
+void GlCaseRenderer::prepare(const suite::CaseSpec& spec) {
+  if (!spec.shader) return;
+  context_.make_current();
+  try {
+    shader_warnings_[spec.name] = user_program(*spec.shader).check_bindings(*spec.shader, spec.lighting);
+  } catch (const Error&) {
+    // A failed compile also reached KHR_debug; the error says it with the user's file:line.
+    (void)context_.take_debug_messages();
+    throw;
+  }
+}
+
+std::vector<std::string> GlCaseRenderer::case_warnings(const suite::CaseSpec& spec) {
+  std::vector<std::string> w = mesh(spec.model).warnings;
+  if (auto it = shader_warnings_.find(spec.name); it != shader_warnings_.end()) {
+    w.insert(w.end(), it->second.begin(), it->second.end());
+  }
+  return w;
+}
+
 render::RenderTarget& GlCaseRenderer::target(const scene::TargetSpec& spec) {
   const auto same = [](const scene::TargetSpec& a, const scene::TargetSpec& b) {
     return a.width == b.width && a.height == b.height && a.color == b.color && a.depth == b.depth &&
@@ -245,7 +288,8 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   }
   const CaseView view = case_view(spec, entry.mesh);
   render::RenderTarget& t = target(plan.target);
-  const render::Program& prog = program(spec, plan);
+  if (spec.shader && !shader_warnings_.count(spec.name)) prepare(spec);
+  const render::Program* prog = spec.shader ? nullptr : &program(spec, plan);
 
   std::optional<profile::Scope> stage(std::in_place, profile::Stage::draw);
   t.bind_for_drawing();
@@ -257,7 +301,19 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   frame.model = view.model;
   frame.camera = view.camera;
   frame.light_direction = view.light;
-  render::draw_model(prog, *entry.gpu, frame, spec.lighting);
+  if (spec.shader) {
+    render::UserFrame user;
+    user.model = view.model;
+    user.camera = view.camera;
+    user.light_direction = view.light;
+    user.scene_center = view.center;
+    user.scene_radius = view.radius;
+    user.width = spec.width;
+    user.height = spec.height;
+    user_program(*spec.shader).draw(*spec.shader, spec.lighting, *entry.gpu, user);
+  } else {
+    render::draw_model(*prog, *entry.gpu, frame, spec.lighting);
+  }
   if (plan.stripe_table) ++counts_.stripe_tables_bound;
   // With --profile, GL's queued work is charged to the stage that queued it.
   if (profile::enabled()) glFinish();

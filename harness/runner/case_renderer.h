@@ -19,6 +19,7 @@
 #include "harness/render/line_pass.h"
 #include "harness/render/program.h"
 #include "harness/render/render_target.h"
+#include "harness/render/user_program.h"
 #include "harness/suite/case_spec.h"
 #include "models/edge_extraction.h"
 #include "models/mesh.h"
@@ -30,6 +31,7 @@ namespace gooch::runner {
 struct RenderPlan {
   std::string model;            // lighting model name
   bool per_vertex = false;      // Gouraud variant of the surface program
+  std::string user_shader;      // the user's program draws the surface (its files), or empty
   bool face_normal_fallback = true;  // only for meshes whose interpolated normals can vanish
   bool highlight_pass = false;  // second, blended surface pass (two_light)
   bool stripe_table = false;    // metal's stripe uniforms
@@ -58,6 +60,8 @@ struct CaseView {
   glm::dmat4 model{1.0};
   scene::Camera camera;
   glm::dvec3 light{0.0, 0.0, 1.0};
+  glm::dvec3 center{0.0};  // of the framed model, world space
+  double radius = 1.0;     // its farthest vertex from `center`
 };
 CaseView case_view(const suite::CaseSpec& spec, const models::Mesh& mesh);
 
@@ -84,6 +88,16 @@ class GlCaseRenderer {
   // The case's plan with its mesh known (loads the mesh).
   RenderPlan plan(const suite::CaseSpec& spec);
 
+  // Builds the user program of a case with a `shader` (cached) and checks
+  // its bindings against it; throws gooch::Error(ExitCode::input) naming the
+  // suite's file:line. run_suite calls it for every such case before it
+  // renders any, so that a bad binding renders nothing. A no-op for other
+  // cases.
+  void prepare(const suite::CaseSpec& spec);
+  // What the user should know about a case's result: its mesh's warnings
+  // and its shader's (bindings of no active uniform).
+  std::vector<std::string> case_warnings(const suite::CaseSpec& spec);
+
   // Cached per model (key: ModelSpec::describe()).
   const models::Mesh& mesh(const suite::ModelSpec& model);
   const models::EdgeClassification& edges(const suite::ModelSpec& model, double crease_angle_degrees);
@@ -105,11 +119,14 @@ class GlCaseRenderer {
   };
   ModelEntry& model_entry(const suite::ModelSpec& model);
   const render::Program& program(const suite::CaseSpec& spec, const RenderPlan& plan);
+  const render::UserProgram& user_program(const scene::UserShaderSpec& shader);
   render::RenderTarget& target(const scene::TargetSpec& spec);
 
   gl::Context& context_;
   std::map<std::string, ModelEntry> models_;
   std::map<render::ModelProgramKey, render::Program> programs_;
+  std::map<std::string, render::UserProgram> user_programs_;        // key: sources, attribute and output names
+  std::map<std::string, std::vector<std::string>> shader_warnings_;  // case name -> its bindings' warnings
   std::unique_ptr<render::RenderTarget> target_;
   std::unique_ptr<render::LinePass> lines_;
   std::unique_ptr<render::BackfaceSilhouettePass> backfaces_;

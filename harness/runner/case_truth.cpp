@@ -69,6 +69,7 @@ TruthInputs truth_inputs(const suite::CaseSpec& spec, const models::Mesh& mesh, 
   in.spec.reference.clear();
   in.spec.tolerance = {};
   in.spec.truth_tolerance = {};
+  in.spec.shader.reset();  // the truth renders the model the shader is judged against, whatever draws it in GL
   in.mesh = &mesh;
   in.options = case_truth_options(spec, settings);
   in.options.threads = 0;

@@ -278,6 +278,11 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   }
   std::map<std::string, std::pair<std::string, std::string>> hashes;  // case -> {inputs, reference}
 
+  // A user's shader is compiled and its bindings checked against what GL
+  // reports before any case renders: a bad binding is the suite's error
+  // (exit 6, naming its file:line), and nothing is rendered half.
+  for (const suite::CaseSpec* spec : cases) renderer.prepare(*spec);
+
   // The report's images are made durable in batches (files.h: one syncfs
   // and cheap fsyncs instead of two fsyncs an image): the worker commits
   // each 16 as it writes them, and the rest are committed after the last
@@ -317,7 +322,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
             it->value("inputs", "") == inputs && it->value("reference", "") == reference) {
           result.status = Status::unchanged;
           result.message = "inputs and reference unchanged since it last passed";
-          result.warnings = renderer.mesh(spec->model).warnings;
+          result.warnings = renderer.case_warnings(*spec);
           collect();
           console.finish(result);
           run.cases.push_back(std::move(result));
@@ -341,7 +346,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
       continue;
     }
     result.render_ms = ms_since(t0);
-    result.warnings = renderer.mesh(spec->model).warnings;  // loaded (and cached) by the render
+    result.warnings = renderer.case_warnings(*spec);  // the mesh loaded (and cached) by the render
     collect();  // the previous case's comparison ran while this one rendered
     const suite::CaseSpec& c = *spec;
     switch (options.mode) {

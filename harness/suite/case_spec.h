@@ -13,6 +13,7 @@
 #include "harness/scene/camera.h"
 #include "harness/scene/silhouette_method.h"
 #include "harness/scene/target_spec.h"
+#include "harness/scene/user_shader.h"
 #include "lighting/models.h"
 #include "models/procedural.h"
 
@@ -110,6 +111,10 @@ struct CaseSpec {
   compare::Tolerance tolerance;        // against the stored reference
   compare::Tolerance truth_tolerance = truth_tolerance_default();  // against the ground truth (check --against truth)
   std::filesystem::path reference;  // absolute path of the reference image
+  // The user's own shader draws the surface instead of the built-in model's
+  // GLSL (docs/suite-format.md, "Your own shader"); `lighting` is then what
+  // it is expected to compute, which the ground truth renders.
+  std::optional<scene::UserShaderSpec> shader;
 
   // Every resolved parameter as text, in a stable order, for people: the
   // report and the provenance files show it.
@@ -140,6 +145,9 @@ struct CaseSpec {
     f("tolerance", tolerance);
     f("truth_tolerance", truth_tolerance);
     f("reference", reference);
+    // Visited only where a case has one, so that the hashes and truth keys
+    // of the cases without stay what they were.
+    if (shader) f("shader", *shader);
   }
 };
 

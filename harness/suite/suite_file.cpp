@@ -243,7 +243,10 @@ void check_named_input(const Reader& r, const toml::node* n, const std::string& 
   } catch (const Error& e) {
     r.fail(n, key, e.what());
   }
-  if (!exists && required) r.fail(n, key, "no such model file: " + path.string());
+  if (!exists && required) {
+    r.fail(n, key, std::string("no such ") + (std::string(what) == "mesh file" ? "model file" : what) + ": " +
+                       path.string());
+  }
 }
 
 // Each read_* applies the keys present in one table to the case; the suite's
@@ -392,6 +395,116 @@ void read_edges(Reader& r, CaseSpec& c) {
   e.finish();
 }
 
+// `shader = { vertex, fragment, include, attributes, output, uniforms }`:
+// the user's own GLSL (harness/scene/user_shader.h). Keys merge over the
+// defaults' like every table, bindings by uniform name. What GL alone
+// knows (the active uniforms, their types) is checked when the program is
+// built, with the positions kept here (UniformBinding::where).
+void read_shader(Reader& r, CaseSpec& c, const fs::path& dir, const LoadOptions& options) {
+  const toml::table* t = r.table("shader");
+  if (!t) return;
+  Reader sh(*t, r.file(), r.where() + ": shader");
+  if (!c.shader) c.shader.emplace();
+  scene::UserShaderSpec& spec = *c.shader;
+  spec.where = position(r.file(), t->source()) + ": " + r.where();
+  for (const char* stage : {"vertex", "fragment"}) {
+    if (auto f = sh.string(stage)) {
+      const toml::node* at = t->get(stage);
+      fs::path& path = std::string(stage) == "vertex" ? spec.vertex : spec.fragment;
+      path = suite_path(sh, at, stage, *f, dir, options);
+      check_named_input(sh, at, stage, path, scene::kMaxShaderFileBytes, "shader file", true);
+    }
+  }
+  if (const toml::node* n = sh.node("include")) {
+    const toml::array* a = n->as_array();
+    if (!a) sh.fail(n, "include", "expected an array of folders (relative to the suite)");
+    spec.include_dirs.clear();
+    for (const toml::node& e : *a) {
+      auto d = e.value_exact<std::string>();
+      if (!d) sh.fail(&e, "include", "expected an array of folder names (strings)");
+      const fs::path path = suite_path(sh, &e, "include", *d, dir, options);
+      std::error_code ec;
+      if (!fs::is_directory(path, ec)) sh.fail(&e, "include", path.string() + " is not a folder");
+      spec.include_dirs.push_back(path);
+    }
+  }
+  if (const toml::table* a = sh.table("attributes")) {
+    Reader at(*a, r.file(), sh.where() + ": attributes");
+    if (auto v = at.string("position")) spec.position_attribute = *v;
+    if (auto v = at.string("normal")) spec.normal_attribute = *v;
+    if (const toml::node* tc = at.node("texcoord")) {
+      at.fail(tc, "texcoord",
+              "the models have no texture coordinates (procedural shapes and imported meshes carry positions and "
+              "normals only), so no attribute can receive them");
+    }
+    at.finish();
+  }
+  if (auto v = sh.string("output")) spec.output = *v;
+  if (const toml::table* u = sh.table("uniforms")) {
+    for (const auto& [k, v] : *u) {
+      const std::string name(k.str());
+      const std::string where = position(r.file(), v.source()) + ": " + r.where();
+      const auto fail = [&](const std::string& what) {
+        throw Error(ExitCode::input, position(r.file(), v.source()) + ": " + sh.where() + ": uniforms: '" + name +
+                                         "': " + what);
+      };
+      scene::UniformValue value;
+      if (auto str = v.value_exact<std::string>()) {
+        if (str->rfind("lighting.", 0) == 0) {
+          value.kind = scene::UniformValue::Kind::lighting_field;
+          value.field = str->substr(9);
+        } else if (const scene::BuiltinInfo* b = scene::find_builtin(*str)) {
+          value.kind = scene::UniformValue::Kind::builtin;
+          value.builtin = b->quantity;
+        } else {
+          std::string names;
+          for (const scene::BuiltinInfo& q : scene::builtin_quantities()) {
+            names += (names.empty() ? "" : ", ") + std::string(q.name);
+          }
+          fail("\"" + *str + "\" is neither a built-in quantity (" + names +
+               ") nor \"lighting.<field>\"; a constant is a number, a boolean or an array");
+        }
+      } else if (auto b = v.value_exact<bool>()) {
+        value.kind = scene::UniformValue::Kind::boolean;
+        value.boolean = *b;
+      } else if (auto i = v.value_exact<int64_t>()) {
+        value.kind = scene::UniformValue::Kind::integer;
+        value.numbers = {double(*i)};
+      } else if (auto f = v.value_exact<double>()) {
+        if (!std::isfinite(*f)) fail("expected a finite number");
+        value.kind = scene::UniformValue::Kind::number;
+        value.numbers = {*f};
+      } else if (const toml::array* a = v.as_array()) {
+        const bool matrix = !a->empty() && (*a)[0].is_array();
+        if (matrix) {
+          if (a->size() != 3 && a->size() != 4) fail("a matrix is an array of 3 or 4 columns");
+          for (const toml::node& col : *a) {
+            const auto values = sh.numbers_of(&col, "uniforms." + name, a->size(), -1e30, 1e30);
+            value.numbers.insert(value.numbers.end(), values.begin(), values.end());
+          }
+          value.kind = scene::UniformValue::Kind::matrix;
+        } else {
+          if (a->size() < 2 || a->size() > 4) fail("a vector has 2, 3 or 4 numbers");
+          value.numbers = sh.numbers_of(&v, "uniforms." + name, a->size(), -1e30, 1e30);
+          value.kind = scene::UniformValue::Kind::vector;
+        }
+      } else {
+        fail(std::string("expected a number, a boolean, an array, a built-in quantity or \"lighting.<field>\", got ") +
+             Reader::type_name(v));
+      }
+      auto it = std::find_if(spec.uniforms.begin(), spec.uniforms.end(),
+                             [&](const scene::UniformBinding& b) { return b.uniform == name; });
+      scene::UniformBinding binding{name, value, where};
+      if (it != spec.uniforms.end()) {
+        *it = binding;
+      } else {
+        spec.uniforms.push_back(binding);
+      }
+    }
+  }
+  sh.finish();
+}
+
 // Every field through compare::tolerance_fields(), the list `gooch compare`'s
 // options come from too, so the two cannot drift.
 void read_tolerance(Reader& r, const char* key, compare::Tolerance& tol) {
@@ -457,6 +570,7 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
     }
   }
   read_lighting(r, c);
+  read_shader(r, c, dir, options);
   read_edges(r, c);
   if (const toml::node* n = r.node("resolution")) {
     if (auto i = n->value_exact<int64_t>()) {
@@ -490,6 +604,38 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
     check_named_input(r, t.get("reference"), "reference", c.reference, kMaxImageFileBytes, "reference image", false);
   }
   r.finish();
+}
+
+// A case's shader once defaults and case are merged: both stages named,
+// their sources composed with their includes (errors name the user's
+// file:line), every lighting.<field> binding a field of the case's model.
+void complete_shader(const fs::path& file, const toml::table& t, const toml::table* defaults, const fs::path& dir,
+                     const LoadOptions& options, CaseSpec& c) {
+  scene::UserShaderSpec& spec = *c.shader;
+  const toml::node* at = t.get("shader") ? t.get("shader") : defaults ? defaults->get("shader") : nullptr;
+  const std::string here = position(file, at ? at->source() : t.source()) + ": case '" + c.name + "': shader: ";
+  if (spec.vertex.empty() || spec.fragment.empty()) {
+    throw Error(ExitCode::input, here + "give both 'vertex' and 'fragment' (files relative to the suite)");
+  }
+  scene::IncludeOptions include;
+  include.include_dirs = spec.include_dirs;
+  include.display_root = dir;
+  if (!options.read_outside_suite) include.confine_to = dir;
+  try {
+    spec.vertex_source = scene::compose_user_shader(spec.vertex, include);
+    spec.fragment_source = scene::compose_user_shader(spec.fragment, include);
+  } catch (const Error& e) {
+    throw Error(e.code(), here + e.what());
+  }
+  for (scene::UniformBinding& b : spec.uniforms) {
+    if (b.value.kind != scene::UniformValue::Kind::lighting_field) continue;
+    const std::vector<std::string> fields = lighting::field_names(c.lighting);
+    if (std::find(fields.begin(), fields.end(), b.value.field) == fields.end()) {
+      throw Error(ExitCode::input, b.where + ": shader.uniforms: '" + b.uniform + "': lighting." + b.value.field +
+                                       " is not a field of model '" + std::string(lighting::model_name(c.lighting)) +
+                                       "' (its fields: " + Reader::join(fields) + ")");
+    }
+  }
 }
 
 CaseSpec read_case(const toml::table* defaults, const toml::table& t, const fs::path& file, const fs::path& dir,
@@ -542,6 +688,7 @@ CaseSpec read_case(const toml::table* defaults, const toml::table& t, const fs::
     throw Error(ExitCode::input, position(file, at ? at->source() : t.source()) + ": case '" + c.name +
                                      "': lighting: " + why);
   }
+  if (c.shader) complete_shader(file, t, defaults, dir, options, c);
   if (c.reference.empty()) {
     // Named after the case, so inside the folder by construction, unless a
     // symbolic link of that name leads out of it.
@@ -632,6 +779,19 @@ std::map<std::string, std::string> CaseSpec::describe() const {
                    " shift_radius " + std::to_string(tolerance.shift_radius) +
                    (tolerance.flip_mean ? " flip_mean " + Reader::fmt(*tolerance.flip_mean) : "");
   d["reference"] = reference.filename().string();
+  if (shader) {
+    const auto files = [](const scene::UserShaderSource& source, const fs::path& path) {
+      if (source.files.empty()) return path.string();
+      std::string s;
+      for (const std::string& f : source.files) s += (s.empty() ? "" : ", ") + f;
+      return s;
+    };
+    d["shader.vertex"] = files(shader->vertex_source, shader->vertex);
+    d["shader.fragment"] = files(shader->fragment_source, shader->fragment);
+    d["shader.attributes"] = "position = " + shader->position_attribute + ", normal = " + shader->normal_attribute;
+    d["shader.output"] = shader->output.empty() ? "(the only output)" : shader->output;
+    for (const scene::UniformBinding& b : shader->uniforms) d["shader.uniforms." + b.uniform] = b.value.describe();
+  }
   return d;
 }
 

@@ -8,3 +8,15 @@ set_tests_properties(regression.paper regression.paper-truth PROPERTIES
   LABELS "regression;gl"
   WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
   ENVIRONMENT "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache")
+
+# Users' own shaders run unmodified (issue 12): against their blessed
+# references, and against the truth of the model they are judged by.
+set(user_shaders ${PROJECT_SOURCE_DIR}/references/user-shaders)
+add_test(NAME regression.user-shaders
+         COMMAND gooch check ${user_shaders} --out ${PROJECT_BINARY_DIR}/regression/user-shaders)
+add_test(NAME regression.user-shaders-truth
+         COMMAND gooch check ${user_shaders} --against truth --out ${PROJECT_BINARY_DIR}/regression/user-shaders-truth)
+set_tests_properties(regression.user-shaders regression.user-shaders-truth PROPERTIES
+  LABELS "regression;gl"
+  WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+  ENVIRONMENT "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache")

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -131,6 +132,120 @@ TEST(GlCli, ShaderInfoOfABrokenShaderNamesTheFileAndLine) {
   EXPECT_EQ(missing.code, int(ExitCode::input)) << missing.err;
   EXPECT_NE(missing.err.find("nope.frag"), std::string::npos) << missing.err;
   fs::remove_all(dir);
+}
+
+
+// A copy of references/user-shaders to change: its suite, shaders and references.
+class GlUserShaderCheck : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    namespace fs = std::filesystem;
+    dir_ = fs::temp_directory_path() / ("gooch-user-suite-" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    fs::copy(std::string(GOOCH_SOURCE_DIR_FALLBACK) + "/references/user-shaders", dir_ / "suite",
+             fs::copy_options::recursive);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string read(const std::string& name) {
+    std::ifstream f(dir_ / "suite" / name);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  }
+  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / "suite" / name) << text; }
+  void replace(const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = read(name);
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    write(name, text.replace(at, from.size(), to));
+  }
+  // The 1-based line of `what` in the suite file.
+  int line_of(const std::string& what) {
+    const std::string text = read("suite.toml");
+    const auto at = text.find(what);
+    return at == std::string::npos ? -1 : 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n'));
+  }
+  Result check(const std::string& extra = "") {
+    return run_gooch("check " + (dir_ / "suite").string() + " --out " + (dir_ / "out").string() + " " + extra);
+  }
+  bool rendered_anything() {
+    return std::filesystem::exists(dir_ / "out" / "images") && !std::filesystem::is_empty(dir_ / "out" / "images");
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(GlUserShaderCheck, AnUnboundUniformIsExitSixNamingItAndRendersNothing) {
+  const int line = line_of("[case.shader]");  // the first case's shader table
+  replace("suite.toml", "uLightCount = 1\n", "");
+  const Result r = check();
+  EXPECT_EQ(r.code, int(ExitCode::input)) << r.err;
+  EXPECT_NE(r.err.find("suite.toml:" + std::to_string(line) + ":1: case 'world-point-lights': shader"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("uniform 'uLightCount' (int) is active but not bound"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("  vec3 lights[0].position\n"), std::string::npos) << r.err;
+  EXPECT_FALSE(rendered_anything());
+}
+
+TEST_F(GlUserShaderCheck, AWrongTypeIsExitSixAtTheBindingsLine) {
+  replace("suite.toml", "uCoolBlue = \"lighting.b\"", "uCoolBlue = \"lighting.kd\"");
+  const int line = line_of("uCoolBlue = ");
+  const Result r = check();
+  EXPECT_EQ(r.code, int(ExitCode::input)) << r.err;
+  EXPECT_NE(r.err.find("suite.toml:" + std::to_string(line) + ":13: case 'world-point-lights': shader.uniforms: "
+                       "'uCoolBlue' is a float in the program, bound to a vec3 (lighting.kd)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(rendered_anything());
+}
+
+TEST_F(GlUserShaderCheck, ABindingOfNoActiveUniformIsAWarningOfTheCase) {
+  replace("suite.toml", "uLightCount = 1\n", "uLightCount = 1\nuExposure = 2.0\n");
+  const Result r = check("--case world-point-lights");
+  EXPECT_EQ(r.code, 0) << r.err << r.out;
+  std::ifstream f(dir_ / "out" / "results.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  const std::string warnings = j["cases"][0]["warnings"].dump();
+  EXPECT_NE(warnings.find("'uExposure' names no active uniform"), std::string::npos) << warnings;
+}
+
+TEST_F(GlUserShaderCheck, ASyntaxErrorInAnIncludedFileNamesItsLine) {
+  replace("shaders/world/lighting.glsl", "    float t = 0.5 * (1.0 + dot(N, L));\n",
+          "    float t = 0.5 * (1.0 + dot(N, L))\n");
+  const std::string text = read("shaders/world/lighting.glsl");
+  const int line = 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(text.find("    vec3 base")), '\n'));
+  const Result r = check();
+  EXPECT_EQ(r.code, int(ExitCode::input)) << r.err;
+  EXPECT_NE(r.err.find("shaders/world/lighting.glsl:" + std::to_string(line) + "("), std::string::npos) << r.err;
+  EXPECT_FALSE(rendered_anything());
+}
+
+TEST_F(GlUserShaderCheck, AMissingIncludeIsExitSixAtTheDirective) {
+  std::filesystem::rename(dir_ / "suite/shaders/eye/include/common/highlight.glsl",
+                          dir_ / "suite/shaders/eye/include/common/highlights.glsl");
+  const Result r = check();
+  EXPECT_EQ(r.code, int(ExitCode::input)) << r.err;
+  EXPECT_NE(r.err.find("shaders/eye/include/common/gooch.glsl:19: include \"highlight.glsl\" not found"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(rendered_anything());
+}
+
+TEST_F(GlUserShaderCheck, ChangingAnIncludedFileRendersTheCaseAgain) {
+  Result r = check("--incremental");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  r = check("--incremental");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("SKIP  user-shaders/world-point-lights"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SKIP  user-shaders/eye-directional"), std::string::npos) << r.out;
+  // A comment in the world shader's included lighting file: only that case renders again.
+  write("shaders/world/lighting.glsl", read("shaders/world/lighting.glsl") + "// edited\n");
+  r = check("--incremental");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_EQ(r.out.find("SKIP  user-shaders/world-point-lights"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("PASS  user-shaders/world-point-lights"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SKIP  user-shaders/eye-directional"), std::string::npos) << r.out;
 }
 
 }  // namespace

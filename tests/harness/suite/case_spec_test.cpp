@@ -17,8 +17,30 @@ TEST(CaseFields, VisitNamesEveryFieldOfEveryCaseStruct) {
     const CaseSpec s;
     [[maybe_unused]] const auto& [name, caption, model, transform, camera, light, lighting, has_lighting, per_vertex,
                                   srgb_output, edges, width, height, samples, color_format, background, tolerance,
-                                  truth_tolerance, reference] = s;
+                                  truth_tolerance, reference, shader] = s;
+    // `shader` is visited only where a case has one (its hash stays as before otherwise).
     EXPECT_EQ(visited_field_count(s), 19);
+    CaseSpec with = s;
+    with.shader.emplace();
+    EXPECT_EQ(visited_field_count(with), 20);
+  }
+  {
+    const scene::UserShaderSpec s;
+    [[maybe_unused]] const auto& [vertex, fragment, include_dirs, position_attribute, normal_attribute, output,
+                                  uniforms, where, vertex_source, fragment_source] = s;
+    EXPECT_EQ(visited_field_count(s), 10);
+  }
+  {
+    const scene::UserShaderSource s;
+    [[maybe_unused]] const auto& [text, files, paths, version, version_line] = s;
+    EXPECT_EQ(visited_field_count(s), 5);
+  }
+  {
+    const scene::UniformBinding s;
+    [[maybe_unused]] const auto& [uniform, value, where] = s;
+    EXPECT_EQ(visited_field_count(s), 3);
+    [[maybe_unused]] const auto& [kind, numbers, boolean, builtin, field] = s.value;
+    EXPECT_EQ(visited_field_count(s.value), 5);
   }
   {
     const ModelSpec s;
