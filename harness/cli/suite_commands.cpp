@@ -130,6 +130,12 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
                              : "ground truth, " + std::to_string(truth.spp) + " samples a pixel";
       return true;
     };
+    run.regions = [&renderer, truth](const suite::CaseSpec& spec) {
+      const runner::RenderPlan plan = runner::plan_case(spec);
+      const models::EdgeClassification* edges =
+          plan.lines() ? &renderer.edges(spec.model, spec.edges.crease_angle_degrees) : nullptr;
+      return runner::render_case_regions(spec, renderer.mesh(spec.model), edges, truth);
+    };
   }
   report::RunResults results = runner::run_suite(s, renderer, run, references);
   if (o.profile) attach_profile(results);

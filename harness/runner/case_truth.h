@@ -67,6 +67,40 @@ TruthInputs truth_inputs(const suite::CaseSpec& spec, const models::Mesh& mesh, 
 ImageF render_case_truth(const suite::CaseSpec& spec, const models::Mesh& mesh,
                          const models::EdgeClassification* edges, const TruthSettings& settings);
 
+// What the truth knows of each pixel, to say where a render departs from
+// the model: the class of the surface at the pixel's centre, as the truth
+// traces it (one sample a pixel, the same mesh, camera, light and lines).
+// Stored as the red channel of the region map (render_case_regions).
+enum class TruthRegion : int {
+  background = 0,
+  lit = 1,         // l.n > 0
+  dark = 2,        // l.n <= 0
+  highlight = 3,   // the model's Phong term ks (r.v)^p at least 1/255 (models with ks and exponent)
+  silhouette = 4,  // n.v < kSilhouetteCosine: the surface seen edge-on
+  lines = 5,       // an edge line covers the centre
+};
+inline constexpr double kSilhouetteCosine = 0.15;  // about 81 degrees from the view direction
+inline constexpr int kRegionCount = 6;
+const char* region_name(TruthRegion r);  // "lit side (l.n > 0)", ...
+
+// The region map of a case: red holds TruthRegion per pixel (the class of
+// the surface at the pixel's centre; silhouette first, then highlight, then
+// the side of the terminator). Cached beside the truth image with the same
+// key (suffix ".regions.exr").
+ImageF render_case_regions(const suite::CaseSpec& spec, const models::Mesh& mesh,
+                           const models::EdgeClassification* edges, const TruthSettings& settings);
+
+// Where the failing pixels of `mask` (compare::error_mask: red where a
+// pixel fails) lie in `regions`: each region's share of them and of their
+// error (the largest channel difference of `actual` and `expected`), the
+// region with the most error first, as "fails on the dark side (l.n <= 0):
+// 49% of failing pixels, 72% of their error; lit side (l.n > 0) 40%, 25%".
+// Regions under 1% of both are left out. Empty when no pixel fails.
+std::string failing_regions(const ImageF& regions, const ImageF& mask, const ImageF& actual, const ImageF& expected);
+// The region map in colours for the report (lit warm, dark cool, highlight
+// white, silhouette magenta, lines black, background grey).
+ImageF region_colours(const ImageF& regions);
+
 // The cache key: hash_fields(truth_inputs(...)) (case_hash.h).
 std::string truth_cache_key(const suite::CaseSpec& spec, const models::Mesh& mesh, const TruthSettings& settings);
 

@@ -19,6 +19,7 @@
 #include "harness/report/json_results.h"
 #include "harness/report/junit.h"
 #include "harness/runner/case_hash.h"
+#include "harness/runner/case_truth.h"
 #include "harness/runner/provenance.h"
 #include "harness/suite/suite_file.h"
 
@@ -98,7 +99,9 @@ report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec&
     }
     ImageF flip_map;
     const compare::Tolerance& tolerance = options.against_truth ? spec.truth_tolerance : spec.tolerance;
-    const bool want_flip = tolerance.wants_flip();
+    // Against the truth, a user's shader also gets FLIP's heatmap beside the
+    // difference: where it departs from the model, weighted as people see it.
+    const bool want_flip = tolerance.wants_flip() || (options.against_truth && spec.shader.has_value());
     const compare::CompareResults metrics =
         compare::compare_images(actual, expected, tolerance, want_flip ? &flip_map : nullptr);
     std::string why;
@@ -122,10 +125,19 @@ report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec&
     if (failed && !metrics.size_mismatch) {
       write_image((images / (stem + ".diff.png")).string(), compare::difference_image(actual, expected),
                   report_png(), batch);
-      write_image((images / (stem + ".mask.png")).string(), compare::error_mask(actual, expected, tolerance),
-                  report_png(), batch);
+      const ImageF mask = compare::error_mask(actual, expected, tolerance);
+      write_image((images / (stem + ".mask.png")).string(), mask, report_png(), batch);
       result.images["diff"] = "images/" + stem + ".diff.png";
       result.images["mask"] = "images/" + stem + ".mask.png";
+      if (options.regions) {
+        // Where the failing pixels lie by what the truth knows of them.
+        const ImageF regions = options.regions(spec);
+        if (const std::string where = failing_regions(regions, mask, actual, expected); !where.empty()) {
+          result.message += (result.message.empty() ? "" : "; ") + where;
+        }
+        write_image((images / (stem + ".regions.png")).string(), region_colours(regions), report_png(), batch);
+        result.images["regions"] = "images/" + stem + ".regions.png";
+      }
     }
     if (want_flip && !flip_map.empty() && (failed || options.write_all_images)) {
       write_image((images / (stem + ".flip.png")).string(), compare::magma(flip_map), report_png(), batch);

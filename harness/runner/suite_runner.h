@@ -43,6 +43,10 @@ struct RunOptions {
   bool incremental = false;
   bool force = false;
   std::FILE* console = stdout;
+  // check --against truth: the truth's region map of a case
+  // (render_case_regions, case_truth.h), for the failure message to say
+  // where the failing pixels lie; empty: no regions.
+  std::function<ImageF(const suite::CaseSpec&)> regions;
 };
 
 // Where a check's expected image comes from: the stored reference file by

@@ -404,6 +404,10 @@ void read_shader(Reader& r, CaseSpec& c, const fs::path& dir, const LoadOptions&
   const toml::table* t = r.table("shader");
   if (!t) return;
   Reader sh(*t, r.file(), r.where() + ": shader");
+  // A case naming other stage files than the defaults' starts afresh (their
+  // bindings were written for the defaults' program), as a case naming
+  // another lighting model starts from that model's defaults.
+  if (c.shader && (t->contains("vertex") || t->contains("fragment"))) c.shader.reset();
   if (!c.shader) c.shader.emplace();
   scene::UserShaderSpec& spec = *c.shader;
   spec.where = position(r.file(), t->source()) + ": " + r.where();

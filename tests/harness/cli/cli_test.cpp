@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -246,6 +247,45 @@ TEST_F(GlUserShaderCheck, ChangingAnIncludedFileRendersTheCaseAgain) {
   EXPECT_EQ(r.out.find("SKIP  user-shaders/world-point-lights"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("PASS  user-shaders/world-point-lights"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("SKIP  user-shaders/eye-directional"), std::string::npos) << r.out;
+}
+
+
+// The deliberately wrong variants of the engine-style shaders
+// (tests/regression/user-shaders-wrong) each fail against the truth, and the
+// message names the region holding most of the error; the report shows the
+// FLIP heatmap and the truth's region map beside the difference.
+TEST(GlCli, WrongShaderVariantsFailAgainstTheTruthNamingTheirRegion) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("gooch-wrong-shaders-" + std::to_string(getpid()));
+  const Result r = run_gooch("check " + std::string(GOOCH_SOURCE_DIR_FALLBACK) +
+                             "/tests/regression/user-shaders-wrong --against truth --out " + out.string());
+  EXPECT_EQ(r.code, int(ExitCode::fail)) << r.err << r.out;
+  std::ifstream f(out / "results.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  std::map<std::string, std::string> lead = {
+      {"cool-warm-swapped", "fails on the dark side"},  // swapped: both sides, the dark one a little more
+      {"alpha-kd-left-out", "fails on the dark side (l.n <= 0)"},
+      {"highlight-overflows", "fails on the highlight"},
+      {"light-as-position", "fails on the lit side"},
+  };
+  ASSERT_EQ(j["cases"].size(), lead.size());
+  for (const auto& c : j["cases"]) {
+    const std::string name = c["name"];
+    const std::string message = c["message"];
+    EXPECT_EQ(c["status"], "fail") << name;
+    EXPECT_NE(message.find(lead.at(name)), std::string::npos) << name << ": " << message;
+    EXPECT_TRUE(c["images"].contains("flip")) << name;
+    EXPECT_TRUE(c["images"].contains("regions")) << name;
+  }
+  // The overflowing highlight departs nowhere else.
+  for (const auto& c : j["cases"]) {
+    if (c["name"] == "highlight-overflows") {
+      EXPECT_NE(std::string(c["message"]).find("highlight (ks (r.v)^p >= 1/255): 99% of failing pixels, 100% of their error"),
+                std::string::npos)
+          << c["message"];
+    }
+  }
+  fs::remove_all(out);
 }
 
 }  // namespace
