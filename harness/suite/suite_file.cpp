@@ -445,8 +445,10 @@ void read_shader(Reader& r, CaseSpec& c, const fs::path& dir, const LoadOptions&
   }
   if (auto v = sh.string("output")) spec.output = *v;
   if (const toml::table* u = sh.table("uniforms")) {
-    for (const auto& [k, v] : *u) {
-      const std::string name(k.str());
+    for (const auto& [key, node] : *u) {
+      // Plain names, not the structured bindings: lambdas capture them (C++20; clang 15 refuses bindings).
+      const std::string name(key.str());
+      const toml::node& v = node;
       const std::string where = position(r.file(), v.source()) + ": " + r.where();
       const auto fail = [&](const std::string& what) {
         throw Error(ExitCode::input, position(r.file(), v.source()) + ": " + sh.where() + ": uniforms: '" + name +
