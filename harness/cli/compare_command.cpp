@@ -20,6 +20,7 @@
 #include "harness/compare/summary.h"
 #include "harness/compare/tolerance_fields.h"
 #include "harness/core/error.h"
+#include "harness/core/paths.h"
 #include "harness/image_io/image_io.h"
 #include "harness/report/json_results.h"
 #include "harness/suite/suite_file.h"
@@ -113,6 +114,24 @@ compare::Tolerance resolve_tolerance(const CompareOptions& o) {
 
 int run_compare(const CompareOptions& o) {
   const compare::Tolerance tolerance = resolve_tolerance(o);
+  // An output written over an input (--diff ref.png) would replace the image
+  // being judged: refused before anything is read (exit 5).
+  std::vector<std::pair<std::string, std::filesystem::path>> taken = {{"reference image", o.reference}, {"test image", o.test}};
+  for (const auto& [option, path] : {std::pair{"--diff", &o.diff}, {"--mask", &o.mask}, {"--flip-map", &o.flip_map}}) {
+    if (path->empty()) continue;
+    refuse_output_over_inputs(*path, option, "compare", taken);
+    taken.emplace_back(std::string("output of ") + option, *path);
+  }
+  // The headers first: sizes that differ are told without decoding a pixel
+  // (a small PNG can declare 16384x16384, 4 GiB once decoded).
+  const ImageFileInfo reference_header = read_image_info(o.reference), test_header = read_image_info(o.test);
+  if (reference_header.width != test_header.width || reference_header.height != test_header.height) {
+    throw Error(ExitCode::input, "the images differ in size: reference " + o.reference + " is " +
+                                     std::to_string(reference_header.width) + "x" +
+                                     std::to_string(reference_header.height) + ", test " + o.test + " is " +
+                                     std::to_string(test_header.width) + "x" + std::to_string(test_header.height) +
+                                     " (from their headers; not decoded)");
+  }
   // The two files decode at the same time (zlib inflate is most of the cost).
   ImageFileInfo test_info;
   std::future<ImageF> test_future =

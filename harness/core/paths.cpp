@@ -129,6 +129,19 @@ void refuse_output_inside_suite(const fs::path& out, const fs::path& suite_dir, 
   }
 }
 
+void refuse_output_over_inputs(const fs::path& out, std::string_view option, std::string_view command,
+                               const std::vector<std::pair<std::string, fs::path>>& inputs) {
+  const fs::path target = resolved(out);
+  for (const auto& [what, input] : inputs) {
+    std::error_code ec;
+    if (target == resolved(input) || fs::equivalent(out, input, ec)) {
+      throw Error(ExitCode::usage, std::string(option) + " " + out.string() + " is the " + what + " " +
+                                       input.string() + "; " + std::string(command) +
+                                       " never writes over its inputs");
+    }
+  }
+}
+
 void require_inside(const fs::path& path, const fs::path& folder, std::string_view who) {
   if (!resolves_inside(path, folder)) {
     throw Error(ExitCode::output, path.string() + ": " + std::string(who) + " writes only inside the suite folder " +

@@ -20,6 +20,8 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace gooch {
 
@@ -74,6 +76,15 @@ bool resolves_inside(const std::filesystem::path& path, const std::filesystem::p
 // default output folder").
 void refuse_output_inside_suite(const std::filesystem::path& out, const std::filesystem::path& suite_dir,
                                 std::string_view command, std::string_view option = "--out");
+
+// Throws gooch::Error(ExitCode::usage) when the output file `out` (given as
+// `option`) is one of `inputs` (what each is, and its path) or an earlier
+// output, once resolved (symbolic links followed; hard links too, where both
+// exist): "--diff X is the reference image Y; compare never writes over its
+// inputs". For commands that write files the user names (compare's --diff),
+// so that a slip of the shell never replaces the image being judged.
+void refuse_output_over_inputs(const std::filesystem::path& out, std::string_view option, std::string_view command,
+                               const std::vector<std::pair<std::string, std::filesystem::path>>& inputs);
 
 // Throws gooch::Error(ExitCode::output) unless `path` lies inside `folder`:
 // "bless writes only inside the suite folder Y, and X resolves outside it".

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "harness/compare/flip.h"
@@ -169,6 +170,55 @@ TEST_F(CompareCommand, MismatchedSizesAreExitSixNamingBoth) {
   EXPECT_EQ(r.code, 6);
   EXPECT_NE(r.err.find(a + " is 5x4"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(b + " is 4x5"), std::string::npos) << r.err;
+}
+
+// The sizes come from the headers: a PNG declaring 16384x16384 whose
+// pixel data is cut off (the reliability corpus's) is a size mismatch, told
+// without decoding it, in a small peak memory.
+TEST_F(CompareCommand, SizesThatDifferAreToldFromTheHeadersWithoutDecoding) {
+  const std::string a = file("a.png", picture());
+  const std::string big =
+      (fs::path(GOOCH_SOURCE_DIR) / "tests/reliability/corpus/images/declares_16384x16384.png").string();
+  for (const auto& [reference, test] : {std::pair{a, big}, {big, a}}) {
+    const GoochRun r = run_gooch({"compare", reference, test});
+    EXPECT_EQ(r.code, 6) << r.err;
+    EXPECT_NE(r.err.find(big + " is 16384x16384"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(from their headers; not decoded)"), std::string::npos) << r.err;
+    EXPECT_LT(r.max_rss_kb, 256L << 10) << "compare took " << r.max_rss_kb << " KB at its peak";
+  }
+}
+
+// An output named like an input would replace the image being judged:
+// refused (exit 5) before anything is read or written, through a symbolic
+// link or a hard link too.
+TEST_F(CompareCommand, AnOutputThatIsAnInputIsRefused) {
+  const std::string a = file("a.png", picture()), b = file("b.png", picture(3));
+  const std::string before = testing::slurp(a);
+  fs::create_symlink(a, dir / "link.png");
+  fs::create_hard_link(b, dir / "hard.png");
+  const std::string link = (dir / "link.png").string(), hard = (dir / "hard.png").string();
+  const std::string dotted = (dir / "." / "a.png").string();
+  struct Slip {
+    std::vector<std::string> outputs;
+    std::string message;
+  } slips[] = {{{"--diff", a}, "--diff " + a + " is the reference image " + a},
+               {{"--mask", b}, "--mask " + b + " is the test image " + b},
+               {{"--flip-map", dotted}, "--flip-map " + dotted + " is the reference image " + a},
+               {{"--diff", link}, "--diff " + link + " is the reference image " + a},
+               {{"--mask", hard}, "--mask " + hard + " is the test image " + b},
+               {{"--diff", (dir / "d.png").string(), "--mask", (dir / "d.png").string()},
+                "--mask " + (dir / "d.png").string() + " is the output of --diff"}};
+  for (const Slip& slip : slips) {
+    std::vector<std::string> args = {"compare", a, b};
+    args.insert(args.end(), slip.outputs.begin(), slip.outputs.end());
+    const GoochRun r = run_gooch(args);
+    EXPECT_EQ(r.code, 5) << r.err;
+    EXPECT_NE(r.err.find(slip.message), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("compare never writes over its inputs"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(testing::slurp(a), before);
+  EXPECT_FALSE(fs::exists(dir / "d.png"));
+  EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
 }
 
 TEST_F(CompareCommand, UnreadableFilesAreExitSixNamingTheFile) {
