@@ -378,7 +378,7 @@ OutputFiles write_bench_outputs(const std::vector<BenchRow>& rows, const std::st
   if (ec) throw Error(ExitCode::output, out_dir.string() + ": cannot create: " + ec.message());
   OutputFiles files{out_dir / "bench.csv", out_dir / "bench.json", out_dir / "bench.png", out_dir / "index.html", {}};
   write_text_atomically(files.csv, to_csv(rows));
-  write_text_atomically(files.json, to_json(rows, suite_name).dump(2) + "\n");
+  write_text_atomically(files.json, to_json(rows, suite_name).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 
   const std::vector<std::string> cases = case_order(rows);
   const fs::path points = out_dir / "bench_points.dat", front_rms = out_dir / "bench_front_rms.dat",

@@ -204,7 +204,8 @@ int run_compare(const CompareOptions& o) {
     if (!o.diff.empty()) j["outputs"]["diff"] = o.diff;
     if (!o.mask.empty()) j["outputs"]["mask"] = o.mask;
     if (!o.flip_map.empty()) j["outputs"]["flip_map"] = o.flip_map;
-    std::printf("%s\n", j.dump(2).c_str());
+    // File names that are not UTF-8 print with U+FFFD (JSON holds text only).
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     std::string text = "reference  " + describe_file(o.reference, reference_info) + "\n" + "test       " +
                        describe_file(o.test, test_info) + "\n" + "channels   " + (rgba ? "RGBA" : "RGB") + ": " +

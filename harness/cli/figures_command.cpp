@@ -92,7 +92,14 @@ Run add_figures_command(CLI::App& app) {
         rows.push_back(std::move(cells));
       }
       const std::string file = output_file("", f.name, ".png").string();
-      write_image((out / file).string(), runner::compose_sheet(f.title, f.caption, rows));
+      ImageF sheet;
+      try {
+        sheet = runner::compose_sheet(f.title, f.caption, rows);
+      } catch (const Error& e) {
+        if (e.code() != ExitCode::unsupported) throw;
+        throw Error(e.code(), "figure '" + f.name + "': " + e.what());  // over the sheet's caps
+      }
+      write_image((out / file).string(), sheet);
       std::printf("wrote %s\n", (out / file).string().c_str());
       html += "<h2>" + report::escape_html(f.title) + "</h2>\n<p>" + report::escape_html(f.caption) + "</p>\n";
       if (f.measure == "lightness") {

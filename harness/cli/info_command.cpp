@@ -43,7 +43,7 @@ Run add_info_command(CLI::App& app) {
                             {"max_renderbuffer_size", i.max_renderbuffer_size},
                             {"extension_count", i.gl_extensions.size()}}},
                           {"extensions_used", used}};
-      std::printf("%s\n", j.dump(2).c_str());
+      std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
     } else {
       std::printf("backend         %s\n", i.backend.c_str());
       if (!i.egl_vendor.empty()) std::printf("EGL             %s %s\n", i.egl_vendor.c_str(), i.egl_version.c_str());

@@ -323,7 +323,9 @@ std::string results_to_json(const RunResults& results) {
   if (results.profile) {
     out["profile"] = {{"wall_ms", number(results.profile->wall_ms)}, {"stages", to_json(results.profile->stages)}};
   }
-  return out.dump(2) + "\n";
+  // Bytes that are not UTF-8 (a suite named after a folder whose name is
+  // not) become U+FFFD: JSON holds text only, and a strict dump would throw.
+  return out.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 RunResults results_from_json(const std::string& text, const std::string& source) {

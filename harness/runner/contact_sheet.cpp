@@ -111,20 +111,32 @@ ImageF compose_sheet(const std::string& title, const std::string& caption,
 
   // Widths: a cell is as wide as its image or its label's widest word; the
   // sheet as its widest row, or the widest word of its title or caption.
+  // The caps, checked as the layout grows: a row of a million cells is
+  // refused after the first few thousand are measured.
+  const auto refuse_over_caps = [](long long w, long long h) {
+    if (w > kMaxSheetSide || h > kMaxSheetSide || w * h > kMaxSheetPixels) {
+      throw Error(ExitCode::unsupported, "the contact sheet would be at least " + std::to_string(w) + "x" +
+                                             std::to_string(h) + " pixels, above the cap of " +
+                                             std::to_string(kMaxSheetSide) + " a side and " +
+                                             std::to_string(kMaxSheetPixels) + " in all (fewer or smaller cells)");
+    }
+  };
   std::vector<std::vector<int>> cell_widths;
   int width = 2 * m + 64;
   for (const auto& row : rows) {
     std::vector<int> widths;
-    int w = m;
+    long long w = m;
     for (const SheetCell& c : row) {
       widths.push_back(std::max(c.image->width, kLabelIndent + widest_word(c.label, label_font.measure())));
       w += widths.back() + m;
+      refuse_over_caps(w, 1);
     }
     cell_widths.push_back(std::move(widths));
-    width = std::max(width, w);
+    width = std::max(width, int(w));
   }
   width = std::max({width, 2 * m + widest_word(title, title_font.measure()),
                     2 * m + widest_word(caption, caption_font.measure())});
+  refuse_over_caps(width, 1);
 
   const std::vector<std::string> title_lines = wrap_text(title, width - 2 * m, title_font.measure());
   const std::vector<std::string> caption_lines = wrap_text(caption, width - 2 * m, caption_font.measure());
@@ -146,6 +158,7 @@ ImageF compose_sheet(const std::string& title, const std::string& caption,
     row_image_heights.push_back(image_h);
     row_label_heights.push_back(int(lines) * label_font.line_height);
     height += image_h + kLabelGap + row_label_heights.back() + m;
+    refuse_over_caps(width, height);
   }
 
   ImageF sheet(width, height, 4, 1.0f);  // white paper

@@ -45,9 +45,16 @@ std::vector<std::string> wrap_text(const std::string& text, int max_width, const
 // The widest single word of `text` by `width` (0 for no words).
 int widest_word(const std::string& text, const TextWidth& width);
 
+// The largest sheet compose_sheet makes: 32768 pixels a side and 2^26
+// pixels in all (1 GiB of RGBA float; the paper's sheets are under 10M).
+inline constexpr int kMaxSheetSide = 32768;
+inline constexpr long long kMaxSheetPixels = 1LL << 26;
+
 // Composes the sheet (RGBA, white paper): the title, the caption (may be
 // empty) and the rows of cells, each cell's label under it. Cells of one row
-// may differ in size.
+// may differ in size. A sheet over kMaxSheetSide or kMaxSheetPixels throws
+// gooch::Error(ExitCode::unsupported) with its size, found as the layout
+// grows (before more cells are measured or pixels allocated).
 ImageF compose_sheet(const std::string& title, const std::string& caption,
                      const std::vector<std::vector<SheetCell>>& rows, const SheetLayout& layout = {});
 

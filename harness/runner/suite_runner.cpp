@@ -209,7 +209,7 @@ report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& 
   prov["case"] = spec.name;
   prov["reference"] = spec.reference.filename().string();
   prov["parameters"] = spec.describe();
-  write_text_atomically(prov_path, prov.dump(2) + "\n");
+  write_text_atomically(prov_path, prov.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   result.status = Status::pass;
   result.message = "blessed (" + before + ")";
   result.compare_ms = ms_since(t0);
@@ -417,7 +417,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
       }
     }
     const profile::Scope timed(profile::Stage::report);
-    write_text_atomically(state_path, state.dump(2) + "\n");
+    write_text_atomically(state_path, state.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   }
   std::fprintf(options.console, "%s\n", report::summary_line(run).c_str());
   return run;

@@ -93,6 +93,16 @@ class Reader {
     return *s;
   }
 
+  // A string of at most kMaxTextBytes bytes (titles, captions: drawn text).
+  std::optional<std::string> text(const std::string& key) {
+    std::optional<std::string> s = string(key);
+    if (s && s->size() > kMaxTextBytes) {
+      fail(node(key), key, "at most " + std::to_string(kMaxTextBytes) + " bytes of text, got " +
+                               std::to_string(s->size()));
+    }
+    return s;
+  }
+
   // An array of `count` numbers (or `alt_count` if nonzero) in [lo, hi].
   std::optional<std::vector<double>> numbers(const std::string& key, size_t count, double lo, double hi,
                                              size_t alt_count = 0) {
@@ -542,7 +552,7 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
                       const LoadOptions& options, CaseSpec& c) {
   Reader r(t, file, where);
   r.allow("name");
-  if (auto s = r.string("caption")) c.caption = *s;
+  if (auto s = r.text("caption")) c.caption = *s;
   read_model(r, c, dir, options);
   if (const toml::table* tr = r.table("transform")) {
     Reader x(*tr, file, r.where() + ": transform");
@@ -829,7 +839,7 @@ Suite parse_suite(const std::string& text, const fs::path& file, const LoadOptio
   if (const std::string problem = name_problem(suite.name); !problem.empty()) {
     top.fail(root.get("name"), "name", problem);
   }
-  suite.description = top.string("description").value_or("");
+  suite.description = top.text("description").value_or("");
   const toml::node* figures = top.node("figure");
   const toml::table* defaults = top.table("defaults");
   if (defaults && defaults->get("name")) {
@@ -883,8 +893,8 @@ Suite parse_suite(const std::string& text, const fs::path& file, const LoadOptio
       }
       Reader named(*ft, file, "figure '" + f.name + "'");
       named.allow("name");
-      f.title = named.string("title").value_or(f.name);
-      f.caption = named.string("caption").value_or("");
+      f.title = named.text("title").value_or(f.name);
+      f.caption = named.text("caption").value_or("");
       f.measure = named.string("measure", {"lightness"}).value_or("");
       const toml::node* rows = named.node("rows");
       const toml::array* ra = rows ? rows->as_array() : nullptr;

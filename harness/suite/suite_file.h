@@ -6,6 +6,7 @@
 // Errors are gooch::Error(ExitCode::input) of the form
 //   references/paper/suite.toml:12:3: case 'sphere-gooch': samples: expected 1, 2 or 4, got 3
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -13,6 +14,12 @@
 #include "harness/suite/case_spec.h"
 
 namespace gooch::suite {
+
+// The longest text a suite may give a title, caption or description, in
+// bytes: they are drawn on contact sheets and wrapped word by word, and a
+// megabyte of title would take minutes to measure and a sheet wider than
+// memory. The paper's longest is under 600.
+inline constexpr std::size_t kMaxTextBytes = 4096;
 
 struct LoadOptions {
   // `reference` and mesh `file` paths may resolve outside the suite's folder

@@ -7,6 +7,7 @@
 //   `bless` must rewrite it as failing, both in a small peak memory.
 // - a mesh over the import caps (models/mesh.h) ends a run with exit 9
 //   before any case renders or anything is written.
+// - a figure's contact sheet over its caps is exit 9 naming the figure.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -110,6 +111,22 @@ TEST_F(GlResourceCaps, AMeshOverTheCapEndsTheRunBeforeAnythingRenders) {
             std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("PASS"), std::string::npos) << "a case rendered: " << r.out;
   EXPECT_FALSE(fs::exists(out / "a-sphere.png"));
+}
+
+// A figure whose sheet would pass the caps (harness/runner/contact_sheet.h):
+// one row of 2000 cells of a 16-pixel case is over 32768 pixels wide. exit 9
+// naming the figure and the size; no sheet is written.
+TEST_F(GlResourceCaps, AFigureSheetOverTheCapIsRefusedNamingTheFigure) {
+  std::string row;
+  for (int i = 0; i < 2000; ++i) row += std::string(i ? "," : "") + "\"c\"";
+  std::ofstream(work / "suite" / "suite.toml") << kOneCase << "[[figure]]\nname = \"wide\"\nrows = [[" << row
+                                               << "]]\n";
+  const fs::path out = work / "figures";
+  const testing::GoochRun r = testing::run_gooch({"figures", "--suite", (work / "suite").string(), "--out", out.string()});
+  EXPECT_EQ(r.code, 9) << r.err << r.out;
+  EXPECT_NE(r.err.find("figure 'wide': the contact sheet would be at least "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("above the cap of 32768 a side and 67108864 in all"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "wide.png"));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <glm/glm.hpp>
 #include <sstream>
+#include <typeinfo>
 
 #include "harness/core/error.h"
 #include "harness/suite/suite_file.h"
@@ -461,6 +462,84 @@ TEST(SuiteFormatDoc, RangeTablesAreTheDeclaredOnes) {
         << "docs/suite-format.md differs from the declarations; rerun with GOOCH_UPDATE_DOCS=1 to rewrite it";
   }
   if (update && std::string(update) == "1") std::ofstream(path) << doc;
+}
+
+// Every key a case takes, with values of every wrong kind (NaN, infinities,
+// huge and negative integers, strings, arrays of the wrong length, tables,
+// dates, NUL): the reader either accepts the value or throws gooch::Error
+// with a documented code; no other exception escapes (it would be exit 10,
+// "internal", on user input). The keys come from the tables the reader uses:
+// each lighting model's visit() list, each procedural shape's options, the
+// tolerance fields, and the case keys of docs/suite-format.md.
+TEST(SuiteFile, HostileValuesOfEveryKeyAreAcceptedOrGoochErrorsNeverOtherExceptions) {
+  const std::vector<std::string> values = {
+      "nan", "inf", "-inf", "-1", "0", "2147483648", "9223372036854775807", "-9223372036854775808", "1e308",
+      "\"x\"", "\"\"", "[]", "{}", "true", "1.5", "[1,2]", "[nan,nan,nan]", "[0,0,0]", "[1e308,1e308,1e308]",
+      "[-1e308,0,0]", "[1,2,3,4,5]", "\"\\u0000\"", "{a=1}", "[[1]]", "1979-05-27", "[\"a\",\"b\",\"c\"]"};
+  // key = VALUE lines of a case, with VALUE standing for the value tried.
+  std::vector<std::string> lines;
+  for (const char* key : {"resolution", "samples", "color_format", "background", "light", "caption", "reference",
+                          "model", "lighting", "edges", "tolerance", "truth_tolerance", "camera", "transform"}) {
+    lines.push_back(std::string(key) + " = VALUE");
+  }
+  for (const char* key : {"view_direction", "up", "projection", "fov", "margin"}) {
+    lines.push_back(std::string("camera = { ") + key + " = VALUE }");
+  }
+  for (const char* key : {"rotate", "scale", "translate"}) lines.push_back(std::string("transform = { ") + key + " = VALUE }");
+  for (const char* key : {"silhouettes", "boundaries", "creases", "silhouette_width", "boundary_width", "crease_width",
+                          "crease_angle", "color", "method"}) {
+    lines.push_back(std::string("edges = { ") + key + " = VALUE }");
+  }
+  for (const compare::ToleranceField& f : compare::tolerance_fields()) {
+    lines.push_back(std::string("tolerance = { ") + f.name + " = VALUE }");
+    lines.push_back(std::string("truth_tolerance = { ") + f.name + " = VALUE }");
+  }
+  for (const lighting::ModelInfo& m : lighting::model_list()) {
+    lighting::AnyParams params = lighting::default_params(m.name);
+    std::vector<std::string> fields = lighting::field_names(params);
+    for (const char* common : {"per_vertex", "srgb_output", "preset", "model"}) fields.push_back(common);
+    for (const std::string& field : fields) {
+      lines.push_back("lighting = { model = \"" + std::string(m.name) + "\", " + field + " = VALUE }");
+    }
+  }
+  for (const models::ProceduralShape& shape : models::procedural_shapes()) {
+    std::vector<std::string> options = {"tessellation", "fix_winding"};
+    for (const models::ProceduralOption& o : shape.options) options.emplace_back(o.name);
+    for (const std::string& option : options) {
+      lines.push_back("model = { procedural = \"" + std::string(shape.name) + "\", " + option + " = VALUE }");
+    }
+  }
+  lines.push_back("model = { file = VALUE }");
+  lines.push_back("model = { procedural = VALUE }");
+  ASSERT_GT(lines.size(), 100u);
+
+  int accepted = 0, refused = 0;
+  for (const std::string& line : lines) {
+    for (const std::string& value : values) {
+      std::string key_line = line;
+      key_line.replace(key_line.find("VALUE"), 5, value);
+      // The key's own line replaces the default of the same key.
+      const std::string key = key_line.substr(0, key_line.find(' '));
+      std::string text = "[[case]]\nname = \"c\"\n";
+      if (key != "model") text += "model = \"sphere\"\n";
+      if (key != "lighting") text += "lighting = { model = \"gooch\" }\n";
+      text += key_line + "\n";
+      try {
+        parse_suite(text, fs::temp_directory_path() / "gooch-hostile-values" / "suite.toml");
+        ++accepted;
+      } catch (const Error& e) {
+        ++refused;
+        EXPECT_TRUE(e.code() == ExitCode::input || e.code() == ExitCode::unsupported)
+            << key_line << ": exit " << int(e.code()) << ": " << e.what();
+        EXPECT_NE(std::string(e.what()).find("suite.toml:"), std::string::npos) << key_line << ": " << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << key_line << ": " << typeid(e).name() << " escaped (exit 10 on user input): " << e.what();
+      }
+    }
+  }
+  // Most values are wrong for most keys; some fit (0 for a weight, true for a flag).
+  EXPECT_GT(refused, 10 * accepted) << accepted << " accepted, " << refused << " refused";
+  EXPECT_GT(accepted, 0);
 }
 
 }  // namespace
