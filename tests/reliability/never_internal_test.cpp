@@ -7,11 +7,14 @@
 //   be written (nlohmann's strict dump threw type_error 316: exit 10). Now
 //   the bytes print as U+FFFD in JSON and the run ends as a run does.
 // - `gooch compare --json` on files whose names are not UTF-8: the same.
+// - symbolic link loops as a mesh or an image compare reads (exit 6).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "harness/image/image.h"
 #include "harness/image_io/image_io.h"
@@ -79,6 +82,36 @@ TEST(NeverInternal, CompareJsonOnFileNamesThatAreNotUtf8) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["reference"]["path"], (dir / (kReplaced + ".png")).string());
   EXPECT_EQ(j["verdict"], "pass");
+  fs::remove_all(dir);
+}
+
+// Before: exit 10, "filesystem error: status: Too many levels of symbolic
+// links", for a loop as the suite, a mesh or a reference. The suite's and
+// the reference's are tests/reliability/hostile_reads_test.cpp's; the mesh's,
+// with and without --read-outside-suite, and compare's inputs are here.
+TEST(NeverInternal, ASymbolicLinkLoopAsAMeshOrACompareInputIsAnInputError) {
+  const fs::path dir = fs::temp_directory_path() / ("gooch-never-internal-loop-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::create_symlink("m2.obj", dir / "m1.obj");
+  fs::create_symlink("m1.obj", dir / "m2.obj");
+  std::ofstream(dir / "suite.toml") << "[[case]]\nname = \"a\"\nmodel = { file = \"m1.obj\" }\n"
+                                       "lighting = { model = \"gooch\" }\n";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"render", dir.string(), "--out", (dir.parent_path() / "never-internal-out").string()},
+        {"truth", dir.string(), "--read-outside-suite", "--out", (dir.parent_path() / "never-internal-out").string()},
+        {"bless", dir.string()}}) {
+    const testing::GoochRun r = testing::run_gooch(args);
+    EXPECT_EQ(r.code, 6) << args[0] << ": " << r.err;
+    EXPECT_NE(r.err.find("suite.toml:3:18: case 'a': model: file: " + (dir / "m1.obj").string()), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("Too many levels of symbolic links"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir.parent_path() / "never-internal-out"));
+  const testing::GoochRun r = testing::run_gooch({"compare", (dir / "m1.obj").string(), (dir / "m2.obj").string()});
+  EXPECT_EQ(r.code, 6) << r.err;
+  EXPECT_NE(r.err.find((dir / "m1.obj").string() + ": cannot read the image: Too many levels of symbolic links"),
+            std::string::npos) << r.err;
   fs::remove_all(dir);
 }
 
