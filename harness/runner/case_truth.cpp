@@ -126,7 +126,17 @@ ImageF cached_truth(const suite::CaseSpec& spec, const models::Mesh& mesh, const
   fs::path cached;
   if (!settings.cache_dir.empty()) {
     cached = output_file(settings.cache_dir, spec.name, "-" + truth_cache_key(spec, mesh, settings) + suffix);
-    if (input_exists(cached)) return read_image(cached.string());
+    if (input_exists(cached)) {
+      // A cache file that cannot be read or holds another size (cut by a
+      // killed run, edited by hand) is traced again and rewritten, not taken
+      // for the case's error on every later run.
+      try {
+        ImageF image = read_image(cached.string());
+        if (image.width == spec.width && image.height == spec.height) return image;
+      } catch (const Error& e) {
+        if (e.code() != ExitCode::input) throw;
+      }
+    }
   }
   ImageF image = render();
   if (!cached.empty()) {

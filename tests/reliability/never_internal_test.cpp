@@ -8,6 +8,7 @@
 //   the bytes print as U+FFFD in JSON and the run ends as a run does.
 // - `gooch compare --json` on files whose names are not UTF-8: the same.
 // - symbolic link loops as a mesh or an image compare reads (exit 6).
+// - a damaged ground-truth cache entry: traced again, not the case's error.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -83,6 +84,36 @@ TEST(NeverInternal, CompareJsonOnFileNamesThatAreNotUtf8) {
   EXPECT_EQ(j["reference"]["path"], (dir / (kReplaced + ".png")).string());
   EXPECT_EQ(j["verdict"], "pass");
   fs::remove_all(dir);
+}
+
+// A ground-truth cache entry cut short (a killed run, a full disk before the
+// atomic writer) or replaced by another image was the case's error (exit 4)
+// on every later run: it is traced again and rewritten.
+TEST_F(GlNeverInternal, ADamagedTruthCacheEntryIsTracedAgain) {
+  const fs::path suite = work / "suite";
+  fs::create_directories(suite);
+  std::ofstream(suite / "suite.toml") << "[[case]]\nname = \"c\"\nmodel = \"sphere\"\nresolution = 8\nsamples = 1\n"
+                                         "lighting = { model = \"lambert\" }\n";
+  testing::GoochOptions in_work;
+  in_work.cwd = work;
+  const std::vector<std::string> check = {"check", suite.string(), "--against", "truth", "--spp", "1",
+                                          "--out", (work / "check").string()};
+  testing::GoochRun r = testing::run_gooch(check, in_work);
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(work / "out" / "truth-cache")) entries.push_back(e.path());
+  ASSERT_EQ(entries.size(), 1u);
+  const std::string good = testing::slurp(entries[0]);
+  for (const std::string& damage : {good.substr(0, good.size() / 2), std::string("not an image")}) {
+    std::ofstream(entries[0], std::ios::binary | std::ios::trunc) << damage;
+    r = testing::run_gooch(check, in_work);
+    EXPECT_EQ(r.code, 0) << r.err << r.out;
+    EXPECT_EQ(read_image(entries[0].string()).width, 8);
+  }
+  write_image(entries[0].string(), ImageF(5, 3, 4, 0.0f));  // readable, of another size
+  r = testing::run_gooch(check, in_work);
+  EXPECT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_EQ(read_image(entries[0].string()).width, 8);
 }
 
 // Before: exit 10, "filesystem error: status: Too many levels of symbolic
