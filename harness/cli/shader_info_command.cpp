@@ -107,7 +107,7 @@ Run add_shader_info_command(CLI::App& app) {
       }
       for (const auto& v : in.outputs) j["outputs"].push_back(to_json(v));
       j["uniform_blocks"] = in.uniform_blocks;
-      std::printf("%s\n", j.dump(2).c_str());
+      std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
       return 0;
     }
     const auto files = [](const scene::UserShaderSource& s) {

@@ -479,7 +479,7 @@ TEST(SuiteFile, HostileValuesOfEveryKeyAreAcceptedOrGoochErrorsNeverOtherExcepti
   // key = VALUE lines of a case, with VALUE standing for the value tried.
   std::vector<std::string> lines;
   for (const char* key : {"resolution", "samples", "color_format", "background", "light", "caption", "reference",
-                          "model", "lighting", "edges", "tolerance", "truth_tolerance", "camera", "transform"}) {
+                          "model", "lighting", "edges", "tolerance", "truth_tolerance", "camera", "transform", "shader"}) {
     lines.push_back(std::string(key) + " = VALUE");
   }
   for (const char* key : {"view_direction", "up", "projection", "fov", "margin"}) {
