@@ -154,7 +154,11 @@ class Tokens {
 std::string ply_body_mismatch(std::string_view bytes) {
   if (bytes.substr(0, 3) != "ply") return "";
   const std::size_t end = bytes.find("end_header");
-  if (end == std::string_view::npos) return "";  // assimp reports a header without an end
+  // Debian's assimp 5.2 reads past the buffer (SIGSEGV) on a binary PLY
+  // whose header never ends (found by fuzz_mesh_import): refused here.
+  if (end == std::string_view::npos) {
+    return "the PLY header has no end_header line (a file cut inside its header, or not a PLY)";
+  }
   std::size_t body = bytes.find('\n', end);
   body = body == std::string_view::npos ? bytes.size() : body + 1;
   std::istringstream header{std::string(bytes.substr(0, end))};

@@ -56,8 +56,10 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
 // property (list properties by their own lengths); a binary one at least the
 // bytes they need. Returns what disagrees, naming the header's counts and
 // where the body ends or runs on ("" when they agree, and for anything that
-// is not a PLY header). Without it, assimp rendered a short ASCII body with
-// face indices read as vertices, and would allocate whatever a header claims.
+// does not begin with "ply"), or a header with no end_header line. Without
+// it, assimp rendered a short ASCII body with face indices read as vertices,
+// would allocate whatever a header claims, and crashed on a binary header
+// that never ends.
 std::string ply_body_mismatch(std::string_view bytes);
 
 }  // namespace gooch::models

@@ -226,6 +226,9 @@ TEST_F(MeshImport, PlyHeaderCountsAgainstTheBodyNameTheCounts) {
             "the PLY header declares 4000000000 vertex elements, which need at least 44.7 GiB of binary data, but "
             "the file holds 36 bytes after its header: the file is truncated, or its header's counts are wrong");
   EXPECT_EQ(ply_body_mismatch("not a ply"), "");
+  // A header that never ends (assimp read past its buffer on a binary one).
+  EXPECT_EQ(ply_body_mismatch("ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + std::string(36, '\0')),
+            "the PLY header has no end_header line (a file cut inside its header, or not a PLY)");
   // Through the importer: an input error naming the file and the counts.
   expect_input_error(write("short.ply", header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 1 3 2\n"),
                      "short.ply: the PLY header declares 4 vertex and 2 face elements");

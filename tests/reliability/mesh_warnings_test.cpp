@@ -169,6 +169,9 @@ model = { file = "ply_body_long.ply" }
 [[case]]
 name = "huge"
 model = { file = "ply_binary_huge_count.ply" }
+[[case]]
+name = "unended"
+model = { file = "ply_header_without_end.ply" }
 )";
   const fs::path out = work / "render";
   const testing::GoochRun r = testing::run_gooch({"render", (work / "suite").string(), "--out", out.string()});
@@ -179,11 +182,13 @@ model = { file = "ply_binary_huge_count.ply" }
         "ply_body_short.ply: the PLY header declares 4 vertex and 2 face elements, but the body ends inside face 2 of 2",
         "ply_body_long.ply: the PLY header declares 3 vertex and 1 face elements, but 9 more values follow the last",
         "ply_binary_huge_count.ply: the PLY header declares 4000000000 vertex and 1 face elements, which need at least "
-        "44.7 GiB"}) {
+        "44.7 GiB",
+        // Found by fuzz_mesh_import: assimp itself crashed (SIGSEGV) on it.
+        "ply_header_without_end.ply: the PLY header has no end_header line"}) {
     EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
   }
   EXPECT_EQ(r.out.find("every one of the file's triangles has zero area"), std::string::npos) << r.out;
-  for (const char* name : {"e38", "short", "long", "huge"}) {
+  for (const char* name : {"e38", "short", "long", "huge", "unended"}) {
     EXPECT_FALSE(fs::exists(out / (std::string(name) + ".png"))) << name;  // nothing rendered
   }
 }
