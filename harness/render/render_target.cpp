@@ -141,6 +141,11 @@ void flip_rows(ImageT<T>& img) {
 }  // namespace
 
 ImageF RenderTarget::read_float() const {
+  // An 8-bit target is read as its bytes, each k as float(k) / 255 (to_float),
+  // the very values a PNG of it reads back as: GL's own conversion (Mesa:
+  // k * (1/255)) differs from that by an ulp for some k, so bless then check
+  // would not be exact.
+  if (spec_.color == scene::ColorFormat::rgba8) return to_float(read_8bit());
   ImageF img;
   const profile::Scope timed(profile::Stage::readback);
   try {
