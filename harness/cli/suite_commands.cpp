@@ -34,6 +34,9 @@ struct SuiteOptions {
   std::string shard;
   std::string against = "reference";
   int spp = 0;
+  std::string images;  // check --images DIR
+  std::string format = "auto";  // render --format
+  bool analytic_sphere = false;  // truth, check --against truth
   suite::LoadOptions load;
   bool profile = false;
 };
@@ -94,11 +97,25 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
   }();
   runner::RunOptions run = o.run;
   run.mode = mode;
+  run.render_format = o.format == "png" ? runner::RenderFormat::png
+                      : o.format == "exr" ? runner::RenderFormat::exr
+                                          : runner::RenderFormat::automatic;
+  if (o.analytic_sphere && o.against != "truth") {
+    throw Error(ExitCode::usage, "--analytic-sphere: only with --against truth");
+  }
   apply_shard(o, run);
   if (o.against == "truth") runner::check_truth_caps("--spp", o.spp, runner::run_cases(s, run));
   // bless writes only references and provenance, inside the suite's folder;
   // the others only into their output folder, never the suite's.
   if (mode != runner::Mode::bless) run.out_dir = output_folder(s, o.out, what);
+  if (!o.images.empty()) {
+    if (run.incremental) throw Error(ExitCode::usage, "--incremental: not with --images (nothing is rendered)");
+    std::error_code ec;
+    if (!fs::is_directory(o.images, ec)) {
+      throw Error(ExitCode::input, "--images " + o.images + ": not a folder" + (ec ? ": " + ec.message() : ""));
+    }
+    run.images_dir = o.images;
+  }
   auto ctx = [&] {
     const profile::Scope timed(profile::Stage::context);
     return gl::create_context(o.context);
@@ -115,6 +132,7 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
     run.against_truth = true;
     runner::TruthSettings truth;
     truth.spp = o.spp;
+    truth.analytic_sphere = o.analytic_sphere;
     truth.cache_dir = truth_cache_folder(s, what);
     if (o.spp == 0) {
       // Sample where GL does: coverage at silhouettes and lines then compares like for like.
@@ -153,6 +171,11 @@ Run add_render_command(CLI::App& app) {
   auto o = std::make_shared<SuiteOptions>();
   add_suite_options(app, *o);
   app.add_option("--out", o->out, "folder for the images (default out/render/<suite>)");
+  app.add_option("--format", o->format,
+                 "auto: <case>.png for rgba8 targets, <case>.exr for rgba16f/rgba32f (half/float, bit for bit as "
+                 "read back); png or exr: that format for every case")
+      ->check(CLI::IsMember({"auto", "png", "exr"}))
+      ->capture_default_str();
   return [o]() { return run_mode(*o, runner::Mode::render, "render"); };
 }
 
@@ -164,6 +187,9 @@ Run add_check_command(CLI::App& app) {
   app.add_flag("--incremental", o->run.incremental,
                "skip cases whose inputs and reference are unchanged since they last passed (state in --out)");
   app.add_flag("--force", o->run.force, "with --incremental: render every case anyway (and refresh the state)");
+  app.add_option("--images", o->images,
+                 "judge the images another program rendered, one a case (DIR/<case>.png or .exr, named as "
+                 "`gooch render` names them), instead of rendering; a missing one is that case's error");
   app.add_option("--against", o->against,
                  "compare with the stored references, or with the ground truth computed now (truth_tolerance)")
       ->check(CLI::IsMember({"reference", "truth"}))
@@ -173,6 +199,9 @@ Run add_check_command(CLI::App& app) {
                  "positions")
       ->check(perfect_square("at the GL target's own sample positions"))
       ->capture_default_str();
+  app.add_flag("--analytic-sphere", o->analytic_sphere,
+               "with --against truth: trace the exact sphere instead of the mesh (sphere models only; lines still "
+               "come from the mesh's edges)");
   return [o]() { return run_mode(*o, runner::Mode::check, "check"); };
 }
 
@@ -192,6 +221,9 @@ Run add_truth_command(CLI::App& app) {
       ->check(perfect_square())
       ->capture_default_str();
   app.add_option("--out", o->out, "folder for the EXR images (default out/truth/<suite>)");
+  app.add_flag("--analytic-sphere", o->analytic_sphere,
+               "trace the exact sphere instead of the mesh, so tessellation error and shading error can be told "
+               "apart (sphere models only; lines still come from the mesh's edges)");
   add_read_outside_suite_option(app, o->load);
   add_profile_option(app, o->profile);
   return [o]() {
@@ -208,6 +240,7 @@ Run add_truth_command(CLI::App& app) {
     if (ec) throw Error(ExitCode::output, out.string() + ": cannot create: " + ec.message());
     runner::TruthSettings truth;
     truth.spp = o->spp;
+    truth.analytic_sphere = o->analytic_sphere;
     truth.cache_dir = truth_cache_folder(s, "truth");
     report::RunResults results;
     for (std::size_t index = 0; index < cases.size(); ++index) {
@@ -231,7 +264,7 @@ Run add_truth_command(CLI::App& app) {
       }();
       WriteOptions w;
       w.depth = PixelDepth::f32;
-      w.metadata["gooch:truth"] = "spp " + std::to_string(truth.spp);
+      w.metadata["gooch:truth"] = "spp " + std::to_string(truth.spp) + (truth.analytic_sphere ? ", analytic sphere" : "");
       const std::string path = output_file(out, c->name, ".exr").string();
       write_image(path, image, w);
       std::printf("wrote %s\n", path.c_str());

@@ -153,6 +153,22 @@ report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec&
   return result;
 }
 
+// The depth that holds a case's render as GL read it back, in a file of
+// `extension`: EXR in half for rgba16f targets and in float otherwise (an
+// 8-bit value k/255 is exact in float, not in half), bit for bit; PNG in 8
+// bits for rgba8 targets (exact) and 16 bits for float ones (the closest a
+// PNG holds). Other formats: as for EXR where OpenImageIO can.
+WriteOptions exact_write_options(const suite::CaseSpec& spec, const std::string& extension) {
+  WriteOptions w;
+  const bool float_target = spec.color_format != scene::ColorFormat::rgba8;
+  if (extension == ".png") {
+    w.depth = float_target ? PixelDepth::u16 : PixelDepth::u8;
+  } else {
+    w.depth = spec.color_format == scene::ColorFormat::rgba16f ? PixelDepth::f16 : PixelDepth::f32;
+  }
+  return w;
+}
+
 // Written into every image of a case: how its values are to be read.
 std::string colour_note(const suite::CaseSpec& spec) {
   return spec.srgb_output ? "linear shading, sRGB-encoded output"
@@ -204,7 +220,9 @@ report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& 
   w.metadata["gooch:case"] = spec.name;
   w.metadata["gooch:colour"] = colour_note(spec);
   w.metadata["gooch:renderer"] = provenance.gl_renderer;
-  write_image(spec.reference.string(), to_8bit(actual), w);  // atomic: temporary file, then rename
+  const WriteOptions exact = exact_write_options(spec, spec.reference.extension().string());
+  w.depth = exact.depth;
+  write_image(spec.reference.string(), actual, w);  // atomic: temporary file, then rename
   nlohmann::json prov = to_json(provenance);
   prov["case"] = spec.name;
   prov["reference"] = spec.reference.filename().string();
@@ -214,6 +232,21 @@ report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& 
   result.message = "blessed (" + before + ")";
   result.compare_ms = ms_since(t0);
   return result;
+}
+
+// check --images: the image another program rendered for `spec`.
+ImageF read_case_image(const fs::path& dir, const suite::CaseSpec& spec) {
+  const fs::path png = output_file(dir, spec.name, ".png"), exr = output_file(dir, spec.name, ".exr");
+  const bool has_png = input_exists(png), has_exr = input_exists(exr);
+  if (has_png && has_exr) {
+    throw Error(ExitCode::input, "--images: both " + png.string() + " and " + exr.string() +
+                                     " exist for case '" + spec.name + "'; keep the one to judge");
+  }
+  if (!has_png && !has_exr) {
+    throw Error(ExitCode::input, "--images: no image for case '" + spec.name + "': " + png.string() +
+                                     " (or .exr) does not exist");
+  }
+  return read_image((has_png ? png : exr).string());
 }
 
 }  // namespace
@@ -346,8 +379,9 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
     }
     const auto t0 = std::chrono::steady_clock::now();
     ImageF image;
+    const bool from_files = !options.images_dir.empty();
     try {
-      image = renderer.render(*spec);
+      image = from_files ? read_case_image(options.images_dir, *spec) : renderer.render(*spec);
     } catch (const Error& e) {
       result.status = Status::error;
       result.message = e.what();
@@ -357,8 +391,8 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
       run.cases.push_back(std::move(result));
       continue;
     }
-    result.render_ms = ms_since(t0);
-    result.warnings = renderer.case_warnings(*spec);  // the mesh loaded (and cached) by the render
+    result.render_ms = ms_since(t0);  // with --images: the time to read the image
+    if (!from_files) result.warnings = renderer.case_warnings(*spec);  // the mesh loaded (and cached) by the render
     collect();  // the previous case's comparison ran while this one rendered
     const suite::CaseSpec& c = *spec;
     switch (options.mode) {
@@ -388,12 +422,16 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
                                                   r = std::move(result)]() mutable {
           const profile::CaseScope worker_case(case_index);
           try {
-            const std::string path = output_file(options.out_dir, c.name, ".png").string();
-            WriteOptions w;
+            const bool exr = options.render_format == RenderFormat::exr ||
+                             (options.render_format == RenderFormat::automatic &&
+                              c.color_format != scene::ColorFormat::rgba8);
+            const char* suffix = exr ? ".exr" : ".png";
+            const std::string path = output_file(options.out_dir, c.name, suffix).string();
+            WriteOptions w = exact_write_options(c, suffix);
             w.metadata["gooch:case"] = c.name;
             w.metadata["gooch:colour"] = colour_note(c);
             write_image(path, img, w);
-            r.images["actual"] = file_stem(c.name) + ".png";
+            r.images["actual"] = file_stem(c.name) + suffix;
             r.message = "wrote " + path;
           } catch (const Error& e) {
             if (e.code() == ExitCode::output) throw;

@@ -28,6 +28,11 @@ namespace gooch::runner {
 
 enum class Mode { render, check, bless };
 
+// What `render` writes: PNG for rgba8 targets and EXR for float ones
+// (`automatic`), or one format for every case. EXR holds what GL read back
+// bit for bit (half for rgba16f, float otherwise); PNG holds 8 bits.
+enum class RenderFormat { automatic, png, exr };
+
 struct RunOptions {
   Mode mode = Mode::check;
   std::string case_glob;                // comma-separated globs; empty: all
@@ -42,6 +47,12 @@ struct RunOptions {
   // state lives in out_dir/incremental.json. force renders every case anyway.
   bool incremental = false;
   bool force = false;
+  // check --images DIR: judge the images another program rendered instead
+  // of rendering, one a case, named as `gooch render` names its outputs
+  // (DIR/<case>.png, or DIR/<case>.exr); a missing, ambiguous or unreadable
+  // image is that case's error (exit 4), the other cases are judged.
+  std::filesystem::path images_dir;
+  RenderFormat render_format = RenderFormat::automatic;  // render: the files written
   std::FILE* console = stdout;
   // check --against truth: the truth's region map of a case
   // (render_case_regions, case_truth.h), for the failure message to say

@@ -708,7 +708,8 @@ CaseSpec read_case(const toml::table* defaults, const toml::table& t, const fs::
   if (c.reference.empty()) {
     // Named after the case, so inside the folder by construction, unless a
     // symbolic link of that name leads out of it.
-    c.reference = output_file(dir, c.name, ".png");
+    // Float targets keep their values: EXR, which bless writes bit for bit.
+    c.reference = output_file(dir, c.name, c.color_format == scene::ColorFormat::rgba8 ? ".png" : ".exr");
     Reader r(t, file, "case '" + c.name + "'");
     r.allow("name");
     (void)suite_path(r, n, "name", c.reference.filename().string(), dir, options);

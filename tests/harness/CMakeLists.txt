@@ -14,10 +14,11 @@ target_compile_definitions(harness_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:goo
   GOOCH_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
 add_dependencies(harness_tests gooch)
 
-# The image commands (compare, check --images) end to end through the gooch
-# binary, on image files written by the tests.
-gooch_add_test_binary(cli
-  SOURCES cli/compare_command_test.cpp
+# The image commands (compare, check --images, render's formats, bless
+# round trips, truth --analytic-sphere) end to end through the gooch binary,
+# on image files written by the tests; Gl* suites run gooch render/check.
+gooch_add_test_binary(cli GL
+  SOURCES cli/compare_command_test.cpp cli/check_images_test.cpp
   LIBS gooch_image_io gooch_compare nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>" GOOCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests gooch)
