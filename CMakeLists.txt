@@ -55,6 +55,7 @@ gooch_layer(runner   harness/runner                       USES suite report rend
 gooch_layer(stress   harness/stress                       USES render)        # numerical stress
 gooch_layer(bench    harness/bench                        USES runner)        # time against error
 gooch_layer(cli      harness/cli       TARGET gooch       USES bench stress runner)  # the gooch command
+gooch_layer(testing  harness/testing   GL_FREE            USES compare image_io)  # GoogleTest expectations for other projects
 
 get_property(gooch_layers GLOBAL PROPERTY GOOCH_LAYERS)
 foreach(layer IN LISTS gooch_layers)
@@ -77,3 +78,8 @@ if(GOOCH_BUILD_BENCHMARKS)
 endif()
 
 gooch_check_layers()
+
+# cmake --install: the gooch command, the OpenImageIO module, and the
+# comparison as a CMake package (find_package(gooch): gooch::compare,
+# gooch::image_io, gooch::testing).
+include(GoochInstall)

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -22,15 +23,20 @@ namespace {
 namespace fs = std::filesystem;
 
 const ImageBackend* load_backend(std::string& why) {
-  // Beside the running executable first (the gooch binary, an installed
-  // copy), then the build tree this code was compiled in (test binaries).
+  // $GOOCH_OIIO_MODULE when set (a program linking the installed package
+  // from elsewhere than its prefix); beside the running executable (the
+  // gooch binary, an installed copy); the configured install folder (other
+  // programs linking the installed package); the build tree this code was
+  // compiled in (test binaries).
   std::vector<fs::path> candidates;
   std::error_code ec;
+  if (const char* env = std::getenv("GOOCH_OIIO_MODULE"); env && *env) candidates.emplace_back(env);
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
     candidates.push_back(exe.parent_path() / "libgooch_oiio.so");
     candidates.push_back(exe.parent_path() / ".." / "lib" / "libgooch_oiio.so");
   }
+  candidates.push_back(fs::path(GOOCH_INSTALL_MODULE_DIR) / "libgooch_oiio.so");
   candidates.push_back(fs::path(GOOCH_MODULE_DIR) / "libgooch_oiio.so");
   for (const fs::path& c : candidates) {
     if (!fs::exists(c, ec)) {
