@@ -280,6 +280,16 @@ TEST_F(CompareCommand, FloatExrInputsAreComparedAtFullPrecision) {
   EXPECT_EQ(j["test"]["sample_type"], "float");
   EXPECT_DOUBLE_EQ(j["metrics"]["max_error"].get<double>(), double(test.at(6, 1, 0)) - double(ref.at(6, 1, 0)));
   EXPECT_EQ(j["metrics"]["max_x"], 6);
+  // TIFF (16-bit) and JPEG through OpenImageIO too.
+  WriteOptions u16;
+  u16.depth = PixelDepth::u16;
+  const GoochRun tiff = run_gooch({"compare", file("t.png", picture8()), file("t.tif", picture8(), u16), "--json"});
+  EXPECT_EQ(tiff.code, 0) << tiff.err;
+  EXPECT_EQ(json_of(tiff)["test"]["format"], "tiff");
+  EXPECT_LT(json_of(tiff)["metrics"]["max_error"].get<double>(), 1e-6);
+  const GoochRun jpeg = run_gooch({"compare", file("j.png", picture8()), file("j.jpg", picture8()), "--json"});
+  EXPECT_EQ(json_of(jpeg)["test"]["format"], "jpeg") << jpeg.err;
+  EXPECT_GT(json_of(jpeg)["metrics"]["max_error"].get<double>(), 0.0);  // lossy
   // A PNG against an EXR of the same values: identical.
   EXPECT_EQ(run_gooch({"compare", file("p.png", picture8()), file("p.exr", picture8(), f32), "--threshold", "0"}).code,
             0);
