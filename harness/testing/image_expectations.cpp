@@ -75,19 +75,26 @@ class FailureFiles {
       compare::compare_images(actual, reference, tolerance, want_flip ? &flip_map : nullptr);
   std::string why;
   const compare::Verdict verdict = compare::judge(r, tolerance, &why);
+  if (verdict != compare::Verdict::fail) {
+    std::optional<compare::FlipSummary> flip;
+    if (want_flip && !flip_map.empty()) flip = compare::summarize_flip(flip_map);
+    return ::testing::AssertionSuccess() << what << " matches " << reference_path << "\n"
+                                         << compare::describe(r, tolerance, actual.channels, verdict, why,
+                                                              flip ? &*flip : nullptr);
+  }
+  // A failure always shows FLIP (its summary and map), computed now when the
+  // tolerance did not ask for it: the pass rule is unchanged by it.
+  if (!r.size_mismatch && flip_map.empty()) flip_map = compare::flip_error_map(actual, reference);
   std::optional<compare::FlipSummary> flip;
-  if (want_flip && !flip_map.empty()) flip = compare::summarize_flip(flip_map);
+  if (!flip_map.empty()) flip = compare::summarize_flip(flip_map);
   const std::string metrics =
       compare::describe(r, tolerance, actual.channels, verdict, why, flip ? &*flip : nullptr);
-  if (verdict != compare::Verdict::fail) {
-    return ::testing::AssertionSuccess() << what << " matches " << reference_path << "\n" << metrics;
-  }
   FailureFiles files;
   std::string written = files.write("actual", actual) + files.write("reference", reference);
   if (!r.size_mismatch) {
     written += files.write("diff", compare::difference_image(actual, reference));
     written += files.write("mask", compare::error_mask(actual, reference, tolerance));
-    if (!flip_map.empty()) written += files.write("flip", compare::magma(flip_map));
+    written += files.write("flip", compare::magma(flip_map));
   }
   return ::testing::AssertionFailure() << what << " does not match " << reference_path << "\n"
                                        << metrics << "images:\n"

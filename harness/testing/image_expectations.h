@@ -11,9 +11,9 @@
 // alpha included; warn passes. On failure the message carries the metrics
 // as `gooch compare` prints them (mean, RMS, PSNR, the largest difference
 // with its pixel and channel, pixels over the threshold before and after the
-// shift test, FLIP when the tolerance bounds it, the verdict and why), and
+// shift test, FLIP mean and weighted percentiles, the verdict and why), and
 // the actual image, the reference, the amplified difference, the error mask
-// and (with a FLIP bound) the FLIP map are written as PNGs into the output
+// and the FLIP map (magma) are written as PNGs into the output
 // folder (image_output_folder()), named after the test, and listed in the
 // message. A reference that is missing or unreadable fails the same way,
 // with the actual image written so that it can become the reference.

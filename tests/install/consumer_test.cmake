@@ -1,7 +1,8 @@
 # cmake -DBUILD_DIR=... -DSOURCE=... -DWORK=... -DOPTIONS=a|b -P consumer_test.cmake
 # Installs gooch's build into WORK/prefix, builds the consumer project against
 # that prefix, and runs its test: Matching.* must pass; Differing.* must
-# fail, print the metrics and write the actual, reference, diff and mask.
+# fail, print the metrics and FLIP, and write the actual, reference, diff,
+# mask and FLIP map.
 string(REPLACE "|" ";" OPTIONS "${OPTIONS}")
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/images)
@@ -43,12 +44,12 @@ endif()
 set(stem ${WORK}/images/Differing.OnePixelShiftFailsWithoutShiftRadius-1)
 foreach(expected "does not match .*reference.png" "max \\|d\\| +0\\.70[0-9]* at \\(8, 6\\) in R"
                  "24 pixels \\(3.125%\\) still differ after the shift test \\(radius 0\\)" "verdict +FAIL"
-                 "diff: ${stem}.diff.png")
+                 "FLIP +mean 0\\.[0-9]+, p25" "diff: ${stem}.diff.png" "flip: ${stem}.flip.png")
   if(NOT out MATCHES "${expected}")
     message(FATAL_ERROR "the failure message lacks /${expected}/:\n${out}")
   endif()
 endforeach()
-foreach(role actual reference diff mask)
+foreach(role actual reference diff mask flip)
   if(NOT EXISTS ${stem}.${role}.png)
     message(FATAL_ERROR "the failing test did not write ${stem}.${role}.png:\n${out}")
   endif()
