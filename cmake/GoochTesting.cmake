@@ -46,7 +46,9 @@ function(gooch_add_test_binary area)
   if(forbid)
     gooch_forbid(${target} ${forbid})
   endif()
-  set(env "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache" "GOOCH_SOURCE_DIR=${GOOCH_ROOT}")
+  # GOOCH_STRICT_UNIFORMS: setting an inactive uniform fails (render/program.h).
+  set(env "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache" "GOOCH_SOURCE_DIR=${GOOCH_ROOT}"
+      "GOOCH_STRICT_UNIFORMS=1")
   add_test(NAME ${area}.unit COMMAND ${target} --gtest_filter=-Gl*)
   set_tests_properties(${area}.unit PROPERTIES LABELS unit ENVIRONMENT "${env}")
   set_property(GLOBAL APPEND PROPERTY GOOCH_TEST_ENTRIES "$<TARGET_FILE:${target}>|-Gl*|unit|${area}.unit")

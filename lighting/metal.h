@@ -36,6 +36,8 @@
 // and sent to GLSL as the uniform float array metal_stripes[].
 
 #include <string>
+#include <array>
+#include <string_view>
 #include <vector>
 
 #include "lighting/field_range.h"
@@ -110,6 +112,13 @@ struct MetalParams {
   // Every field (the CPU twin's cache of the stripe table keys on the whole
   // struct, so no field can be left out of the key).
   bool operator==(const MetalParams&) const = default;
+
+  // The fields the GLSL twin does not read: the stripe table is drawn from
+  // them on the CPU (metal_stripe_table) and sent as metal_stripes[] instead.
+  // They are not set as uniforms; every other field must be an active one
+  // (render::require_model_uniforms).
+  static constexpr std::array<std::string_view, 5> cpu_only_fields{"seed", "stripe_min", "stripe_max", "iti_bias",
+                                                                   "iti_scale"};
 };
 
 // The stripe_count table entries in [0,1], before the white stripe.

@@ -83,6 +83,18 @@ ModelNeeds model_needs(const AnyParams& params) {
   return needs;
 }
 
+std::span<const std::string_view> cpu_only_fields(const AnyParams& params) {
+  return std::visit(
+      [](const auto& p) -> std::span<const std::string_view> {
+        if constexpr (requires { std::decay_t<decltype(p)>::cpu_only_fields; }) {
+          return std::decay_t<decltype(p)>::cpu_only_fields;
+        } else {
+          return {};
+        }
+      },
+      params);
+}
+
 std::vector<std::string> field_names(const AnyParams& params) {
   std::vector<std::string> names;
   AnyParams copy = params;

@@ -67,6 +67,10 @@ void visit_fields(AnyParams& params, F&& f) {
 
 std::vector<std::string> field_names(const AnyParams& params);
 
+// The fields of the held model that its GLSL twin does not read (a struct's
+// cpu_only_fields, e.g. the metal stripe table's inputs); empty for most.
+std::span<const std::string_view> cpu_only_fields(const AnyParams& params);
+
 // The first parameter of the held model outside its declared range
 // (lighting/field_range.h), else the first broken cross-field rule, as
 // "<field>: <why>"; empty when every parameter holds. The suite reader checks

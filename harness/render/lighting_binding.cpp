@@ -1,5 +1,6 @@
 #include "harness/render/lighting_binding.h"
 
+#include <algorithm>
 #include <map>
 #include <string>
 
@@ -29,26 +30,54 @@ Program build_model_program(const lighting::AnyParams& params, const ModelProgra
   const lighting::ModelInfo& info = lighting::model_info(params);
   const ModelProgramOptions options = model_program_key(params, requested).options;
   const SurfaceVariant variant{std::string(info.glsl_file), options.srgb_output, options.face_normal_fallback};
-  if (!options.per_vertex) return build_surface_program(variant);
-  const std::vector<std::string> defines = surface_defines(variant);
-  const auto aliases = model_alias(params);
-  return Program({"surface_gouraud[" + std::string(info.glsl_file) + "]",
-                  compose_shader("harness/render/shaders/surface_gouraud.vert", defines, aliases), "",
-                  compose_shader("harness/render/shaders/surface_gouraud.frag", defines, aliases)});
+  Program program = [&] {
+    if (!options.per_vertex) return build_surface_program(variant);
+    const std::vector<std::string> defines = surface_defines(variant);
+    const auto aliases = model_alias(params);
+    return Program({"surface_gouraud[" + std::string(info.glsl_file) + "]",
+                    compose_shader("harness/render/shaders/surface_gouraud.vert", defines, aliases), "",
+                    compose_shader("harness/render/shaders/surface_gouraud.frag", defines, aliases)});
+  }();
+  require_model_uniforms(program, params);
+  return program;
+}
+
+void require_model_uniforms(const Program& program, const lighting::AnyParams& params) {
+  const lighting::ModelInfo& info = lighting::model_info(params);
+  const std::span<const std::string_view> cpu_only = lighting::cpu_only_fields(params);
+  std::string missing;
+  for (const std::string& field : lighting::field_names(params)) {
+    if (std::find(cpu_only.begin(), cpu_only.end(), field) != cpu_only.end()) continue;
+    const std::string uniform = std::string(info.uniform_block) + "." + field;
+    if (!program.is_active(uniform)) missing += (missing.empty() ? "" : ", ") + uniform;
+  }
+  if (lighting::model_needs(params).stripe_table && !program.is_active("metal_stripes")) {
+    missing += (missing.empty() ? "" : ", ") + std::string("metal_stripes");
+  }
+  if (!missing.empty()) {
+    throw Error(ExitCode::internal, "program '" + program.name() + "' does not read " + missing + " of " +
+                                        std::string(info.glsl_file) + ": a field of the " +
+                                        std::string(info.name) + " parameters renamed on one side only?");
+  }
+}
+
+void set_two_light_pass(const Program& program, const lighting::AnyParams& params, int pass) {
+  if (std::holds_alternative<lighting::TwoLightParams>(params)) program.set("two_light_pass", pass);
 }
 
 void bind_model_params(const Program& program, const lighting::AnyParams& params) {
   program.use();
   const std::string block(lighting::model_info(params).uniform_block);
-  std::visit([&](const auto& p) { set_params(program, block, p); }, params);
+  std::visit([&](const auto& p) { set_params(program, block, p, lighting::cpu_only_fields(params)); }, params);
   if (const auto* metal = std::get_if<lighting::MetalParams>(&params)) {
     const std::vector<double> table = lighting::metal_stripe_table(*metal);
     std::vector<float> values(table.begin(), table.end());
     program.set("metal_stripes", values.data(), int(values.size()));
   }
-  // The probe and the first surface pass want the lights (1) or both terms
-  // (0); draw_model switches to the highlight pass (2) itself.
-  program.set("two_light_pass", lighting::model_needs(params).highlight_pass ? 1 : 0);
+  // The first surface pass wants the lights (1), or both terms (0) where no
+  // highlight pass follows; draw_model switches to the highlight pass (2)
+  // itself, the shade probe to both terms.
+  set_two_light_pass(program, params, lighting::model_needs(params).highlight_pass ? 1 : 0);
   check_errors(("setting the parameters of " + program.name()).c_str());
 }
 

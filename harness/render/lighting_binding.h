@@ -43,10 +43,23 @@ ModelProgramKey model_program_key(const lighting::AnyParams& params, const Model
 // asks for it (model_needs().per_vertex).
 Program build_model_program(const lighting::AnyParams& params, const ModelProgramOptions& options = {});
 
+// Checks, once per program, the model's visit() list against what the
+// program reads: every field but the model's cpu_only_fields must be an
+// active uniform `<block>.<field>` (and metal_stripes[] where the model has a
+// stripe table). Throws gooch::Error(ExitCode::internal) naming the program,
+// the GLSL file and every field missing: a field renamed on one side only
+// would otherwise never reach the shader.
+void require_model_uniforms(const Program& program, const lighting::AnyParams& params);
+
 // Uses `program` and sets every field as `<block>.<field>`, plus the stripe
 // table (metal_stripes[]) where the model needs one. Throws what the model's
 // table throws for invalid parameters (gooch::Error(ExitCode::input)).
 void bind_model_params(const Program& program, const lighting::AnyParams& params);
+
+// The two_light model's pass uniform (0: lights and highlights at once, 1:
+// the lights, 2: the highlights); nothing for the other models, whose GLSL
+// has no such uniform.
+void set_two_light_pass(const Program& program, const lighting::AnyParams& params, int pass);
 
 // Binds the parameters and draws the mesh; for a model with a highlight pass
 // draws the mesh a second time with depth GL_LEQUAL, depth writes off and

@@ -1,12 +1,21 @@
 #pragma once
 // A linked GL program built from composed shader sources. Compile and link
 // failures throw gooch::Error with the program's name, the stage and the
-// driver's info log. Uniform locations are cached by name; setting a uniform
-// the program does not have is a no-op (GL's rule for location -1), which
-// lets one parameter struct feed several variants.
+// driver's info log. Uniform locations are cached by name.
+//
+// Setting a uniform that is not active in the program (GL's location -1) is
+// an error where it matters: a renamed GLSL field would otherwise silently
+// stop being set. set() throws gooch::Error(ExitCode::internal) naming the
+// program and the uniform in debug builds and wherever GOOCH_STRICT_UNIFORMS
+// is set (every CTest test sets it); in a release build outside the tests it
+// is GL's no-op. set_if_active() is for a uniform that a variant may
+// legitimately lose to the compiler (a model that ignores the view direction
+// makes u_gaze dead). Model parameters are checked once per program against
+// the model's visit() list (require_model_uniforms, lighting_binding.h).
 
 #include <functional>
 #include <glm/glm.hpp>
+#include <set>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -19,6 +28,10 @@
 #include "harness/gl/gl_object.h"
 
 namespace gooch::render {
+
+// Whether Program::set on an inactive uniform throws: in debug builds, and
+// where the environment sets GOOCH_STRICT_UNIFORMS (not "0"). Read once.
+bool strict_uniforms();
 
 struct ProgramSources {
   std::string name;      // for messages, e.g. "surface[gooch]"
@@ -52,6 +65,10 @@ class Program {
   GLuint id() const { return program_.id(); }
   const std::string& name() const { return name_; }
   GLint location(const std::string& uniform) const;
+  // The active uniforms, as GL names them after linking ("gooch.kd"), arrays
+  // without their "[0]"; queried once.
+  const std::set<std::string>& active_uniforms() const { return active_; }
+  bool is_active(const std::string& uniform) const { return active_.count(uniform) != 0; }
 
   void set(const std::string& uniform, float v) const;
   void set(const std::string& uniform, int v) const;
@@ -63,9 +80,18 @@ class Program {
   void set(const std::string& uniform, const glm::mat4& v) const;
   void set(const std::string& uniform, const float* values, int count) const;  // float array
 
+  template <typename T>
+  void set_if_active(const std::string& uniform, const T& value) const {
+    if (is_active(uniform)) set(uniform, value);
+  }
+
  private:
+  // The location of a uniform to set: throws (see the file comment) when it
+  // is not active and set() is strict.
+  GLint settable(const std::string& uniform) const;
   gl::ProgramObject program_;
   std::string name_;
+  std::set<std::string> active_;
   mutable std::unordered_map<std::string, GLint> locations_;
 };
 

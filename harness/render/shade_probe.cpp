@@ -27,10 +27,10 @@ const Program& ShadeProbe::program(const lighting::AnyParams& params, ProbeInput
     const std::map<std::string, std::string> aliases{{"MODEL", std::string(info.glsl_file)}};
     std::vector<std::string> defines;
     if (guarded) defines.emplace_back("GUARD_INPUTS");
-    it = programs_
-             .emplace(name, Program({name, compose_shader("harness/render/shaders/shade_probe.vert"), "",
-                                     compose_shader("harness/render/shaders/shade_probe.frag", defines, aliases)}))
-             .first;
+    Program built({name, compose_shader("harness/render/shaders/shade_probe.vert"), "",
+                   compose_shader("harness/render/shaders/shade_probe.frag", defines, aliases)});
+    require_model_uniforms(built, params);
+    it = programs_.emplace(name, std::move(built)).first;
   }
   return it->second;
 }
@@ -39,7 +39,7 @@ std::vector<glm::vec4> ShadeProbe::evaluate(const lighting::AnyParams& params, s
                                             ProbeInputs mode) {
   const Program& prog = program(params, mode);
   bind_model_params(prog, params);
-  prog.set("two_light_pass", 0);  // both terms in one evaluation, as the CPU twin
+  set_two_light_pass(prog, params, 0);  // both terms in one evaluation, as the CPU twin
   if (inputs.empty()) return {};
 
   const int count = int(inputs.size());
@@ -61,7 +61,7 @@ std::vector<glm::vec4> ShadeProbe::evaluate(const lighting::AnyParams& params, s
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, values[t].data());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    prog.set(samplers[t], t);
+    prog.set_if_active(samplers[t], t);  // a model that ignores v (Lambert) leaves u_views unread
   }
   check_errors("uploading the shade probe inputs");
 

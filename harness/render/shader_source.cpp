@@ -1,5 +1,7 @@
 #include "harness/render/shader_source.h"
 
+#include <cstdlib>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -14,15 +16,72 @@ std::string_view embedded_shader(std::string_view path) {
   throw Error(ExitCode::internal, "shader '" + std::string(path) + "' is not embedded in this binary");
 }
 
+int shader_file_number(std::string_view path) {
+  const std::span<const EmbeddedShader> table = embedded_shader_table();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (table[i].path == path) return int(i) + 1;
+  }
+  throw Error(ExitCode::internal, "shader '" + std::string(path) + "' is not embedded in this binary");
+}
+
+std::string_view shader_file_path(int number) {
+  const std::span<const EmbeddedShader> table = embedded_shader_table();
+  if (number < 1 || std::size_t(number) > table.size()) return {};
+  return table[std::size_t(number) - 1].path;
+}
+
+std::string name_shader_files(std::string_view log) {
+  // Mesa "7:70012(3): error", NVIDIA "7(70012) : error", AMD and others
+  // "ERROR: 7:70012: ...": a source-string number, then the line, which holds
+  // the file too (kShaderLineBlock).
+  static const std::regex reference(R"(^(\s*(?:ERROR: |WARNING: )?)(\d+)([:(])(\d+))");
+  std::string out;
+  std::size_t begin = 0;
+  while (begin <= log.size()) {
+    std::size_t end = log.find('\n', begin);
+    if (end == std::string_view::npos) end = log.size();
+    const std::string line(log.substr(begin, end - begin));
+    std::smatch m;
+    std::string_view path;
+    long number = 0;
+    if (std::regex_search(line, m, reference)) {
+      number = std::atol(m[4].str().c_str());
+      // The line's block names the file even where a driver drops the
+      // source number (Mesa 22.3 reports 0 for errors past parsing).
+      path = shader_file_path(int(number / kShaderLineBlock));
+      if (path.empty()) path = shader_file_path(std::atoi(m[2].str().c_str()));
+    }
+    if (!path.empty()) {
+      out += m[1].str() + std::string(path) + m[3].str() + std::to_string(number % kShaderLineBlock) + m.suffix().str();
+    } else {
+      out += line;
+    }
+    if (end < log.size()) out += '\n';
+    begin = end + 1;
+  }
+  return out;
+}
+
 namespace {
+
+// `#line` for line `line` of embedded file `file`: both in the source-string
+// number and in the line's block.
+std::string shader_line_directive(int file, int line) {
+  return "#line " + std::to_string(long(file) * kShaderLineBlock + line) + " " + std::to_string(file) + "\n";
+}
 
 void expand(std::string_view path, const std::map<std::string, std::string>& aliases, std::set<std::string>& seen,
             std::string& out, int depth) {
   if (depth > 16) throw Error(ExitCode::internal, "shader include depth exceeds 16 at " + std::string(path));
   if (!seen.insert(std::string(path)).second) return;
+  const int file = shader_file_number(path);
   std::istringstream in{std::string(embedded_shader(path))};
   std::string line;
   int number = 0;
+  // GLSL 3.30 and later: after `#line L S` the next line is line L of
+  // source string S. The stage file's own first line (#version) stays the
+  // first line of the text, so its numbering starts after it (compose_shader).
+  if (depth > 0) out += shader_line_directive(file, 1);
   while (std::getline(in, line)) {
     ++number;
     const auto first = line.find_first_not_of(" \t");
@@ -40,10 +99,13 @@ void expand(std::string_view path, const std::map<std::string, std::string>& ali
         throw Error(ExitCode::internal, std::string(path) + ":" + std::to_string(number) + ": #include \"" + target +
                                             "\" is not an embedded shader");
       }
-      out += "// begin " + target + "\n";
       expand(target, aliases, seen, out, depth + 1);
-      out += "// end " + target + "\n";
+      out += shader_line_directive(file, number + 1);
       continue;
+    }
+    if (number >= kShaderLineBlock) {
+      throw Error(ExitCode::internal, std::string(path) + " has more than " + std::to_string(kShaderLineBlock - 1) +
+                                          " lines: the #line numbering of composed shaders has no room for it");
     }
     out += line;
     out += '\n';
@@ -63,6 +125,7 @@ std::string compose_shader(std::string_view path, const std::vector<std::string>
   const auto eol = body.find('\n');
   std::string out = body.substr(0, eol + 1);
   for (const std::string& d : defines) out += "#define " + d + "\n";
+  out += shader_line_directive(shader_file_number(path), 2);
   out += body.substr(eol + 1);
   return out;
 }

@@ -66,12 +66,15 @@ void draw_surface(const Program& program, const GpuMesh& mesh, const SurfaceFram
   // the view is a rotation. Shading stays in world orientation.
   const glm::dmat4 to_eye_origin = glm::translate(glm::dmat4(1.0), -frame.camera.eye);
   program.set("u_model", glm::mat4(to_eye_origin * frame.model));
-  program.set("u_normal_matrix", glm::mat3(glm::transpose(glm::inverse(glm::dmat3(frame.model)))));
+  // The bench's constant-colour floor reads no normal.
+  program.set_if_active("u_normal_matrix", glm::mat3(glm::transpose(glm::inverse(glm::dmat3(frame.model)))));
   program.set("u_view_projection",
               glm::mat4(frame.camera.projection * frame.camera.view * glm::translate(glm::dmat4(1.0), frame.camera.eye)));
-  program.set("u_light_direction", glm::vec3(frame.light_direction));
-  program.set("u_gaze", glm::vec3(frame.camera.gaze));
-  program.set("u_orthographic", frame.camera.orthographic);
+  // What a variant may not read either: the light (the normal probe) and the view
+  // (a model that ignores v lets the compiler drop the eye direction).
+  program.set_if_active("u_light_direction", glm::vec3(frame.light_direction));
+  program.set_if_active("u_gaze", glm::vec3(frame.camera.gaze));
+  program.set_if_active("u_orthographic", frame.camera.orthographic);
   apply_depth_convention(frame.camera.reversed_depth);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(frame.camera.reversed_depth ? GL_GREATER : GL_LESS);

@@ -3,7 +3,10 @@
 // walking the struct's visit() list, so the names on both sides are the same
 // by construction.
 
+#include <algorithm>
 #include <glm/glm.hpp>
+#include <span>
+#include <string_view>
 #include <string>
 #include <type_traits>
 
@@ -11,10 +14,13 @@
 
 namespace gooch::render {
 
+// Sets every field but those in `skip` (fields the GLSL twin does not read).
 template <typename Params>
-void set_params(const Program& program, const std::string& block, Params params) {
+void set_params(const Program& program, const std::string& block, Params params,
+                std::span<const std::string_view> skip = {}) {
   params.visit([&](const char* name, const auto& value) {
     using T = std::decay_t<decltype(value)>;
+    if (std::find(skip.begin(), skip.end(), std::string_view(name)) != skip.end()) return;
     const std::string u = block + "." + name;
     if constexpr (std::is_same_v<T, double>) {
       program.set(u, float(value));

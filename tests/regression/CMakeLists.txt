@@ -7,7 +7,7 @@ add_test(NAME regression.paper-truth
 set_tests_properties(regression.paper regression.paper-truth PROPERTIES
   LABELS "regression;gl"
   WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-  ENVIRONMENT "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache")
+  ENVIRONMENT "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache;GOOCH_STRICT_UNIFORMS=1")
 
 # Users' own shaders run unmodified (issue 12): against their blessed
 # references, and against the truth of the model they are judged by.
@@ -19,4 +19,4 @@ add_test(NAME regression.user-shaders-truth
 set_tests_properties(regression.user-shaders regression.user-shaders-truth PROPERTIES
   LABELS "regression;gl"
   WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-  ENVIRONMENT "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache")
+  ENVIRONMENT "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache;GOOCH_STRICT_UNIFORMS=1")

@@ -3,7 +3,8 @@
 add_executable(stress_tests stress_test.cpp)
 gooch_target_defaults(stress_tests)
 target_link_libraries(stress_tests PRIVATE gooch_test_main gooch_test_gl gooch_stress)
-set(env "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache" "GOOCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+set(env "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache" "GOOCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "GOOCH_STRICT_UNIFORMS=1")
 add_test(NAME stress.unit COMMAND stress_tests --gtest_filter=-Gl*)
 set_tests_properties(stress.unit PROPERTIES LABELS "stress;unit" ENVIRONMENT "${env}")
 add_test(NAME stress.gl COMMAND stress_tests --gtest_filter=Gl*)

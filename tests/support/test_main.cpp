@@ -7,6 +7,8 @@
 
 int main(int argc, char** argv) {
   setenv("MESA_SHADER_CACHE_DIR", GOOCH_BINARY_DIR "/mesa-shader-cache", 0);
+  // Tests set uniforms strictly (harness/render/program.h), run by CTest or not.
+  setenv("GOOCH_STRICT_UNIFORMS", "1", 0);
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
