@@ -219,7 +219,7 @@ CompareResults compare_images(const ImageF& actual, const ImageF& reference, con
     r.max_fail_error = double(total.max_fail);
     r.count_over = total.over;
     r.count_fail = total.fail;
-    r.fraction_over = double(total.fail) / double(pixels);
+    r.fraction_failing = double(total.fail) / double(pixels);
   }
 
   if (tolerance.wants_flip() || flip_map) {
@@ -255,8 +255,8 @@ Verdict judge(const CompareResults& r, const Tolerance& t, std::string* why) {
     return fail("a channel differs by " + std::to_string(r.max_fail_error) + " > hard_max " +
                 std::to_string(t.hard_max));
   }
-  if (r.fraction_over > t.max_fraction) {
-    return fail(std::to_string(r.count_fail) + " pixels differ (fraction " + std::to_string(r.fraction_over) +
+  if (r.fraction_failing > t.max_fraction) {
+    return fail(std::to_string(r.count_fail) + " pixels differ (fraction " + std::to_string(r.fraction_failing) +
                 " > max_fraction " + std::to_string(t.max_fraction) + ")");
   }
   if (t.flip_mean) {
@@ -275,9 +275,9 @@ Verdict judge(const CompareResults& r, const Tolerance& t, std::string* why) {
                   " > " + std::to_string(bound));
     }
   }
-  if (t.warn_fraction >= 0 && r.fraction_over > t.warn_fraction) {
+  if (t.warn_fraction >= 0 && r.fraction_failing > t.warn_fraction) {
     if (why) {
-      *why = std::to_string(r.count_fail) + " pixels differ (fraction " + std::to_string(r.fraction_over) +
+      *why = std::to_string(r.count_fail) + " pixels differ (fraction " + std::to_string(r.fraction_failing) +
              " > warn_fraction " + std::to_string(t.warn_fraction) + ")";
     }
     return Verdict::warn;

@@ -21,11 +21,11 @@
 //      count_over). This absorbs rasterisation shifts of an edge by a pixel
 //      between GL implementations (dEQP's position-deviation compare,
 //      Filament's shiftRadius) without loosening the colour threshold.
-//   3. The case fails when the sizes differ, when fraction_over =
+//   3. The case fails when the sizes differ, when fraction_failing =
 //      count_fail / pixels exceeds max_fraction, when a pixel in count_fail has
 //      some d_c > hard_max, or when a FLIP bound in the tolerance is exceeded
 //      (or FLIP was asked for but not computed).
-//   4. A case that passes is `warn` when warn_fraction >= 0 and fraction_over
+//   4. A case that passes is `warn` when warn_fraction >= 0 and fraction_failing
 //      > warn_fraction; otherwise `pass`.
 
 #include <cstddef>
@@ -78,7 +78,7 @@ struct CompareResults {
   double max_fail_error = 0;    // largest d_c among the pixels in count_fail (what hard_max checks)
   std::size_t count_over = 0;   // pixels differing before the shift test
   std::size_t count_fail = 0;   // pixels differing after the shift test
-  double fraction_over = 0;     // count_fail / pixels
+  double fraction_failing = 0;  // count_fail / pixels (after the shift test; the pass rule reads it)
 
   // FLIP (harness/compare/flip.h), when the tolerance asked for it or a map was requested.
   std::optional<double> flip_mean, flip_p95, flip_max;

@@ -44,12 +44,12 @@ BackfaceSilhouettePass::BackfaceSilhouettePass()
     : program_({"backface_silhouettes", compose_shader("harness/render/shaders/backface.vert"), "",
                 compose_shader("harness/render/shaders/backface.frag")}) {}
 
-void BackfaceSilhouettePass::draw(const GpuMesh& mesh, const SurfaceFrame& frame, const scene::TargetSpec& target,
-                                  const BackfaceStyle& style) const {
+int BackfaceSilhouettePass::draw(const GpuMesh& mesh, const SurfaceFrame& frame, const scene::TargetSpec& target,
+                                 const BackfaceStyle& style) const {
   if (style.method == scene::SilhouetteMethod::exact) {
     throw Error(ExitCode::internal, "backface silhouette pass asked to draw the exact method");
   }
-  if (style.width <= 0.0f) return;
+  if (style.width <= 0.0f) return 0;
   program_.use();
   const glm::dmat4 to_eye_origin = glm::translate(glm::dmat4(1.0), -frame.camera.eye);
   program_.set("u_model", glm::mat4(to_eye_origin * frame.model));
@@ -86,6 +86,7 @@ void BackfaceSilhouettePass::draw(const GpuMesh& mesh, const SurfaceFrame& frame
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
   check_errors(lines ? "drawing back faces as lines (backface_lines)" : "drawing offset back faces (backface_offset)");
+  return 1;
 }
 
 }  // namespace gooch::render

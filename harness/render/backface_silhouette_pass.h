@@ -76,9 +76,10 @@ class BackfaceSilhouettePass {
   // Draws the back faces of `mesh` into the bound framebuffer, whose depth
   // holds the surface pass of `frame` (same mesh, model and camera). Leaves
   // GL's polygon mode, culling, polygon offset, line width, depth function
-  // and depth mask as GL's defaults.
-  void draw(const GpuMesh& mesh, const SurfaceFrame& frame, const scene::TargetSpec& target,
-            const BackfaceStyle& style) const;
+  // and depth mask as GL's defaults. Returns the draw calls it issued (0
+  // for a zero width).
+  int draw(const GpuMesh& mesh, const SurfaceFrame& frame, const scene::TargetSpec& target,
+           const BackfaceStyle& style) const;
 
   // The glPolygonOffset factor each method uses for a width (negative:
   // towards the eye; the sign flips for a reversed-depth camera).

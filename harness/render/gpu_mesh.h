@@ -22,7 +22,6 @@ class GpuMesh {
   // user's program may fix its own with layout(location)); -1 leaves one
   // out. Locations 0 and 1 use the mesh's own vertex array.
   void draw_at(GLint position_location, GLint normal_location) const;
-  GLsizei index_count() const { return count_; }
 
  private:
   gl::VertexArray vao_;

@@ -65,27 +65,32 @@ void set_two_light_pass(const Program& program, const lighting::AnyParams& param
   if (std::holds_alternative<lighting::TwoLightParams>(params)) program.set("two_light_pass", pass);
 }
 
-void bind_model_params(const Program& program, const lighting::AnyParams& params) {
+int bind_model_params(const Program& program, const lighting::AnyParams& params) {
   program.use();
   const std::string block(lighting::model_info(params).uniform_block);
   std::visit([&](const auto& p) { set_params(program, block, p, lighting::cpu_only_fields(params)); }, params);
+  int stripe_entries = 0;
   if (const auto* metal = std::get_if<lighting::MetalParams>(&params)) {
     const std::vector<double> table = lighting::metal_stripe_table(*metal);
     std::vector<float> values(table.begin(), table.end());
     program.set("metal_stripes", values.data(), int(values.size()));
+    stripe_entries = int(values.size());
   }
   // The first surface pass wants the lights (1), or both terms (0) where no
   // highlight pass follows; draw_model switches to the highlight pass (2)
   // itself, the shade probe to both terms.
   set_two_light_pass(program, params, lighting::model_needs(params).highlight_pass ? 1 : 0);
   check_errors(("setting the parameters of " + program.name()).c_str());
+  return stripe_entries;
 }
 
-void draw_model(const Program& program, const GpuMesh& mesh, const SurfaceFrame& frame,
-                const lighting::AnyParams& params) {
-  bind_model_params(program, params);
+ModelDraw draw_model(const Program& program, const GpuMesh& mesh, const SurfaceFrame& frame,
+                     const lighting::AnyParams& params) {
+  ModelDraw done;
+  done.stripe_entries = bind_model_params(program, params);
   draw_surface(program, mesh, frame);
-  if (!lighting::model_needs(params).highlight_pass) return;
+  ++done.mesh_draws;
+  if (!lighting::model_needs(params).highlight_pass) return done;
   // draw_surface left every frame uniform set on the program; only the pass changes.
   program.set("two_light_pass", 2);
   glEnable(GL_DEPTH_TEST);
@@ -97,11 +102,13 @@ void draw_model(const Program& program, const GpuMesh& mesh, const SurfaceFrame&
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE_MINUS_DST_COLOR, GL_ONE);
   mesh.draw();
+  ++done.mesh_draws;
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   glDepthFunc(frame.camera.reversed_depth ? GL_GREATER : GL_LESS);
   program.set("two_light_pass", 1);
   check_errors(("drawing the highlight pass of " + program.name()).c_str());
+  return done;
 }
 
 }  // namespace gooch::render

@@ -54,7 +54,8 @@ void require_model_uniforms(const Program& program, const lighting::AnyParams& p
 // Uses `program` and sets every field as `<block>.<field>`, plus the stripe
 // table (metal_stripes[]) where the model needs one. Throws what the model's
 // table throws for invalid parameters (gooch::Error(ExitCode::input)).
-void bind_model_params(const Program& program, const lighting::AnyParams& params);
+// Returns the stripe-table entries it uploaded (0 for a model without one).
+int bind_model_params(const Program& program, const lighting::AnyParams& params);
 
 // The two_light model's pass uniform (0: lights and highlights at once, 1:
 // the lights, 2: the highlights); nothing for the other models, whose GLSL
@@ -66,7 +67,12 @@ void set_two_light_pass(const Program& program, const lighting::AnyParams& param
 // glBlendFunc(GL_ONE_MINUS_DST_COLOR, GL_ONE), which makes the framebuffer
 // hold dst + s*(1 - dst) (lighting/highlight.h). With SRGB_OUTPUT that blend
 // happens on encoded values.
-void draw_model(const Program& program, const GpuMesh& mesh, const SurfaceFrame& frame,
-                const lighting::AnyParams& params);
+// Returns what it did in GL, counted where the calls are made.
+struct ModelDraw {
+  int mesh_draws = 0;      // 1, or 2 with the highlight pass
+  int stripe_entries = 0;  // metal_stripes[] entries uploaded
+};
+ModelDraw draw_model(const Program& program, const GpuMesh& mesh, const SurfaceFrame& frame,
+                     const lighting::AnyParams& params);
 
 }  // namespace gooch::render

@@ -61,9 +61,9 @@ void LinePass::copy_depth(const scene::TargetSpec& target) {
   check_errors("line pass: copying the surface depth");
 }
 
-void LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& camera, const glm::dmat4& model,
+int LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& camera, const glm::dmat4& model,
                     const scene::TargetSpec& target, const LineStyle& style) {
-  if (lines.total() == 0) return;
+  if (lines.total() == 0) return 0;
   const bool depth_test = target.depth != scene::DepthFormat::none;
   if (depth_test) copy_depth(target);
 
@@ -99,10 +99,12 @@ void LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& came
 
   glBindVertexArray(vao_.id());
   GLint first = 0;
+  int draws = 0;
   const auto draw_class = [&](std::size_t count, float width) {
     if (count > 0 && width > 0.0f) {
       program_.set("u_half_width", 0.5f * width);
       glDrawArrays(GL_LINES, first, GLsizei(2 * count));
+      ++draws;
     }
     first += GLint(2 * count);
   };
@@ -116,6 +118,7 @@ void LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& came
   if (depth_was_enabled) glEnable(GL_DEPTH_TEST);
   if (blend_was_enabled) glEnable(GL_BLEND);
   check_errors("drawing edge lines");
+  return draws;
 }
 
 }  // namespace gooch::render

@@ -58,7 +58,9 @@ class LinePass {
   // surface pass: its depth is the surface to test against), whose size and
   // depth format `target` gives. Segments are in the mesh's object space,
   // placed by `model`. With target.depth == none every line is drawn.
-  void draw(const models::EdgeSegments& lines, const scene::Camera& camera, const glm::dmat4& model, const scene::TargetSpec& target,
+  // Returns the draw calls it issued: one a class with segments and a width,
+  // none when there is nothing to draw.
+  int draw(const models::EdgeSegments& lines, const scene::Camera& camera, const glm::dmat4& model, const scene::TargetSpec& target,
             const LineStyle& style);
 
  private:

@@ -65,9 +65,8 @@ class Program {
   GLuint id() const { return program_.id(); }
   const std::string& name() const { return name_; }
   GLint location(const std::string& uniform) const;
-  // The active uniforms, as GL names them after linking ("gooch.kd"), arrays
-  // without their "[0]"; queried once.
-  const std::set<std::string>& active_uniforms() const { return active_; }
+  // Whether `uniform` is active, as GL names it after linking ("gooch.kd",
+  // arrays without their "[0]"); the names are queried once, at link.
   bool is_active(const std::string& uniform) const { return active_.count(uniform) != 0; }
 
   void set(const std::string& uniform, float v) const;

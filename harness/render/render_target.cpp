@@ -84,6 +84,8 @@ RenderTarget::RenderTarget(const scene::TargetSpec& spec) : spec_(spec) {
                                            "glRenderbufferStorageMultisample(colour)");
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, multisample_color_.id());
   }
+  glBindRenderbuffer(GL_RENDERBUFFER, spec.samples > 1 ? multisample_color_.id() : resolve_color_.id());
+  glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &allocated_samples_);
   if (spec.depth != scene::DepthFormat::none) {
     depth_ = make_renderbuffer(depth_internal(spec.depth), spec.samples, spec.width, spec.height,
                                "glRenderbufferStorage(depth)");

@@ -25,6 +25,9 @@ class RenderTarget {
   explicit RenderTarget(const scene::TargetSpec& spec);
 
   const scene::TargetSpec& spec() const { return spec_; }
+  // The samples GL gave the storage draws go to (GL_RENDERBUFFER_SAMPLES of
+  // the colour): 0 for single-sample storage, where there is no resolve.
+  int allocated_samples() const { return allocated_samples_; }
   // Binds the framebuffer that draws go to, and sets the viewport.
   void bind_for_drawing() const;
   // Multisample: blit to the single-sample framebuffer. No-op at 1 sample.
@@ -41,6 +44,7 @@ class RenderTarget {
   scene::TargetSpec spec_;
   gl::Framebuffer resolve_fbo_, multisample_fbo_;  // multisample_fbo_ only with samples > 1
   gl::Renderbuffer resolve_color_, multisample_color_, depth_;
+  int allocated_samples_ = 0;
 };
 
 }  // namespace gooch::render

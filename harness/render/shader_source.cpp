@@ -10,10 +10,7 @@
 namespace gooch::render {
 
 std::string_view embedded_shader(std::string_view path) {
-  for (const EmbeddedShader& s : embedded_shader_table()) {
-    if (s.path == path) return s.text;
-  }
-  throw Error(ExitCode::internal, "shader '" + std::string(path) + "' is not embedded in this binary");
+  return embedded_shader_table()[std::size_t(shader_file_number(path)) - 1].text;
 }
 
 int shader_file_number(std::string_view path) {
@@ -93,9 +90,7 @@ void expand(std::string_view path, const std::map<std::string, std::string>& ali
       }
       std::string target = line.substr(a + 1, b - a - 1);
       if (auto alias = aliases.find(target); alias != aliases.end()) target = alias->second;
-      bool found = false;
-      for (const EmbeddedShader& s : embedded_shader_table()) found = found || s.path == target;
-      if (!found) {
+      if (find_embedded(embedded_shader_table(), target).empty()) {
         throw Error(ExitCode::internal, std::string(path) + ":" + std::to_string(number) + ": #include \"" + target +
                                             "\" is not an embedded shader");
       }

@@ -109,7 +109,7 @@ void metrics_table(Page& p, const CaseResult& c) {
                      (m.max_channel >= 0 && m.max_channel < 4 ? std::string(1, channels[m.max_channel]) : "?"));
     p.row("max after shift test", num(m.max_fail_error));
     p.row("pixels over threshold", std::to_string(m.count_over));
-    p.row("pixels failing", std::to_string(m.count_fail) + " (fraction " + num(m.fraction_over) + ")");
+    p.row("pixels failing", std::to_string(m.count_fail) + " (fraction " + num(m.fraction_failing) + ")");
   }
   if (m.flip_mean) p.row("FLIP mean", num(*m.flip_mean));
   if (m.flip_p95) p.row("FLIP weighted p95", num(*m.flip_p95));

@@ -20,7 +20,10 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 constexpr const char* kFormat = "gooch-results";
-constexpr int kVersion = 1;
+// Version 2 names count_fail / pixels "fraction_failing"; version 1 called
+// the same value "fraction_over" and is still read.
+constexpr int kVersion = 2;
+constexpr int kOldestVersion = 1;
 
 json number(double v) {
   if (std::isnan(v)) return "nan";
@@ -54,7 +57,7 @@ json to_json(const CompareResults& r) {
             {"max_fail_error", number(r.max_fail_error)},
             {"count_over", r.count_over},
             {"count_fail", r.count_fail},
-            {"fraction_over", number(r.fraction_over)}};
+            {"fraction_failing", number(r.fraction_failing)}};
   if (r.flip_mean) j["flip_mean"] = number(*r.flip_mean);
   if (r.flip_p95) j["flip_p95"] = number(*r.flip_p95);
   if (r.flip_max) j["flip_max"] = number(*r.flip_max);
@@ -227,7 +230,7 @@ Tolerance tolerance_from(const Reader& r) {
   return t;
 }
 
-CompareResults metrics_from(const Reader& r) {
+CompareResults metrics_from(const Reader& r, int version) {
   CompareResults m;
   m.width = r.small_integer("width");
   m.height = r.small_integer("height");
@@ -243,7 +246,7 @@ CompareResults metrics_from(const Reader& r) {
   m.max_fail_error = r.number("max_fail_error");
   m.count_over = r.count("count_over");
   m.count_fail = r.count("count_fail");
-  m.fraction_over = r.number("fraction_over");
+  m.fraction_failing = r.number(version >= 2 ? "fraction_failing" : "fraction_over");
   if (r.has("flip_mean")) m.flip_mean = r.number("flip_mean");
   if (r.has("flip_p95")) m.flip_p95 = r.number("flip_p95");
   if (r.has("flip_max")) m.flip_max = r.number("flip_max");
@@ -268,7 +271,7 @@ std::vector<StageTime> stages_from(const Reader& r, const char* key, const std::
   return out;
 }
 
-CaseResult case_from(const Reader& r, const std::string& source) {
+CaseResult case_from(const Reader& r, const std::string& source, int version) {
   CaseResult c;
   c.suite = r.string("suite");
   c.name = r.string("name");
@@ -281,7 +284,7 @@ CaseResult case_from(const Reader& r, const std::string& source) {
   }
   c.message = r.string_or("message", "");
   if (r.has("tolerance")) c.tolerance = tolerance_from(r.object("tolerance"));
-  if (r.has("metrics")) c.metrics = metrics_from(r.object("metrics"));
+  if (r.has("metrics")) c.metrics = metrics_from(r.object("metrics"), version);
   c.parameters = r.string_map("parameters");
   c.images = r.string_map("images");
   c.warnings = r.string_list("warnings");
@@ -341,9 +344,11 @@ RunResults results_from_json(const std::string& text, const std::string& source)
     throw Error(ExitCode::input, source + ": format: expected \"" + std::string(kFormat) + "\", got \"" +
                                      top.string("format") + "\"");
   }
-  if (top.has("version") && top.integer("version") != kVersion) {
-    throw Error(ExitCode::input, source + ": version: " + std::to_string(top.integer("version")) +
-                                     " is not supported (this gooch reads version " + std::to_string(kVersion) + ")");
+  const std::int64_t version = top.has("version") ? top.integer("version") : kVersion;
+  if (version < kOldestVersion || version > kVersion) {
+    throw Error(ExitCode::input, source + ": version: " + std::to_string(version) +
+                                     " is not supported (this gooch reads versions " + std::to_string(kOldestVersion) +
+                                     " to " + std::to_string(kVersion) + ")");
   }
   RunResults out;
   out.suite = top.string_or("suite", "");
@@ -354,7 +359,7 @@ RunResults results_from_json(const std::string& text, const std::string& source)
   const json& cases = top.field("cases");
   if (!cases.is_array()) top.fail("cases", "an array", cases);
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    out.cases.push_back(case_from(Reader(cases[i], "cases[" + std::to_string(i) + "]", source), source));
+    out.cases.push_back(case_from(Reader(cases[i], "cases[" + std::to_string(i) + "]", source), source, int(version)));
   }
   if (top.has("profile")) {
     const Reader p = top.object("profile");

@@ -14,7 +14,7 @@ std::string metrics_text(const CaseResult& c) {
   std::ostringstream s;
   s << "mean_abs " << m.mean_abs << " rms " << m.rms << " max " << m.max_error << " at (" << m.max_x << ","
     << m.max_y << ") channel " << m.max_channel << "; " << m.count_fail << " pixels differ (fraction "
-    << m.fraction_over << ")";
+    << m.fraction_failing << ")";
   if (m.flip_mean) s << "; FLIP mean " << *m.flip_mean;
   return s.str();
 }

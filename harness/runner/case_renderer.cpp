@@ -256,7 +256,7 @@ render::RenderTarget& GlCaseRenderer::target(const scene::TargetSpec& spec) {
     target_.reset();
     target_ = std::make_unique<render::RenderTarget>(spec);
     ++counts_.targets_made;
-    if (spec.samples > 1) ++counts_.multisample_targets_made;
+    if (target_->allocated_samples() > 1) ++counts_.multisample_targets_made;
   }
   return *target_;
 }
@@ -311,10 +311,12 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
     user.width = spec.width;
     user.height = spec.height;
     user_program(*spec.shader).draw(*spec.shader, spec.lighting, *entry.gpu, user);
+    ++counts_.surface_draws;  // UserProgram::draw issues one mesh draw
   } else {
-    render::draw_model(*prog, *entry.gpu, frame, spec.lighting);
+    const render::ModelDraw surface = render::draw_model(*prog, *entry.gpu, frame, spec.lighting);
+    counts_.surface_draws += surface.mesh_draws;
+    if (surface.stripe_entries > 0) ++counts_.stripe_tables_bound;
   }
-  if (plan.stripe_table) ++counts_.stripe_tables_bound;
   // With --profile, GL's queued work is charged to the stage that queued it.
   if (profile::enabled()) glFinish();
   stage.reset();
@@ -329,8 +331,7 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
     style.boundary_width = float(spec.edges.boundary_width);
     style.crease_width = float(spec.edges.crease_width);
     style.color = glm::vec3(spec.edges.color);
-    lines_->draw(segments, view.camera, view.model, plan.target, style);
-    ++counts_.line_passes_drawn;
+    if (lines_->draw(segments, view.camera, view.model, plan.target, style) > 0) ++counts_.line_passes_drawn;
     if (profile::enabled()) glFinish();
   }
   if (plan.backface_silhouettes) {
@@ -343,8 +344,7 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
     style.method = plan.silhouette_method;
     style.width = float(spec.edges.silhouette_width);
     style.color = glm::vec3(spec.edges.color);
-    backfaces_->draw(*entry.gpu, frame, plan.target, style);
-    ++counts_.backface_passes_drawn;
+    if (backfaces_->draw(*entry.gpu, frame, plan.target, style) > 0) ++counts_.backface_passes_drawn;
     if (profile::enabled()) glFinish();
   }
   ImageF image = t.read_float();

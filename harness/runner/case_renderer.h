@@ -102,10 +102,16 @@ class GlCaseRenderer {
   const models::Mesh& mesh(const suite::ModelSpec& model);
   const models::EdgeClassification& edges(const suite::ModelSpec& model, double crease_angle_degrees);
 
-  // Object counts, for tests of the plan and the caches.
+  // What the renderer made and drew, counted where the GL work is done (the
+  // passes' own draw calls, GL's answer for the samples allocated), not
+  // from the plan: tests of the plan and the caches compare the two.
   struct Counts {
     int meshes_loaded = 0, meshes_uploaded = 0, edge_classifications = 0, programs_built = 0, targets_made = 0;
-    int multisample_targets_made = 0, line_passes_drawn = 0, stripe_tables_bound = 0, backface_passes_drawn = 0;
+    int multisample_targets_made = 0;  // GL allocated more than one sample
+    int surface_draws = 0;             // mesh draws of the surface passes (two with a highlight pass)
+    int stripe_tables_bound = 0;       // surface passes that uploaded a stripe table
+    int line_passes_drawn = 0;         // line passes that issued a draw (segments of some class and width)
+    int backface_passes_drawn = 0;     // back-face silhouette passes that issued a draw
   };
   const Counts& counts() const { return counts_; }
   gl::Context& context() { return context_; }

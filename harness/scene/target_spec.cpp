@@ -29,11 +29,4 @@ ColorFormat parse_color_format(const std::string& s) {
   throw Error(ExitCode::usage, "unknown colour format '" + s + "': expected rgba8, rgba16f or rgba32f");
 }
 
-DepthFormat parse_depth_format(const std::string& s) {
-  if (s == "none") return DepthFormat::none;
-  if (s == "d24") return DepthFormat::d24;
-  if (s == "d32f") return DepthFormat::d32f;
-  throw Error(ExitCode::usage, "unknown depth format '" + s + "': expected none, d24 or d32f");
-}
-
 }  // namespace gooch::scene

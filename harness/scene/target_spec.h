@@ -14,8 +14,6 @@ const char* to_string(ColorFormat f);
 const char* to_string(DepthFormat f);
 // "rgba8" | "rgba16f" | "rgba32f"; throws gooch::Error(ExitCode::usage) naming the value.
 ColorFormat parse_color_format(const std::string& s);
-// "none" | "d24" | "d32f"; throws gooch::Error(ExitCode::usage) naming the value.
-DepthFormat parse_depth_format(const std::string& s);
 
 struct TargetSpec {
   int width = 512;

@@ -92,7 +92,7 @@ TEST(ImageCompare, ChangedRegionLargerThanAllowedFractionFails) {
   t.max_fraction = 0.10;
   const CompareResults r = compare_images(b, a, t);
   EXPECT_EQ(r.count_fail, 12u);
-  EXPECT_DOUBLE_EQ(r.fraction_over, 0.12);
+  EXPECT_DOUBLE_EQ(r.fraction_failing, 0.12);
   std::string why;
   EXPECT_EQ(judge(r, t, &why), Verdict::fail);
   EXPECT_NE(why.find("max_fraction"), std::string::npos) << why;
@@ -147,7 +147,7 @@ TEST(ImageCompare, MetricsMatchTheirDefinitions) {
   EXPECT_EQ(r.max_y, 1);
   EXPECT_EQ(r.max_channel, 1);
   EXPECT_EQ(r.count_over, 3u);
-  EXPECT_DOUBLE_EQ(r.fraction_over, 3.0 / 8.0);
+  EXPECT_DOUBLE_EQ(r.fraction_failing, 3.0 / 8.0);
 }
 
 TEST(ImageCompare, MaximumLocationIsTheFirstInRowMajorOrder) {

@@ -28,6 +28,22 @@ TEST(JsonResults, RoundTripIsExact) {
   EXPECT_EQ(back.cases[0].warnings.size(), 2u);  // equal above, and not vacuously
 }
 
+// The failing fraction is written under the name of what it holds:
+// count_fail / pixels, after the shift test (it was "fraction_over", which
+// read as count_over / pixels).
+TEST(JsonResults, TheFailingFractionIsNamedForWhatItHolds) {
+  RunResults run = sample_run();
+  CompareResults& m = *run.cases[0].metrics;
+  m.count_over = 30;
+  m.count_fail = 12;
+  m.fraction_failing = 12.0 / 100.0;
+  const nlohmann::json j = nlohmann::json::parse(results_to_json(run));
+  const nlohmann::json& metrics = j.at("cases").at(0).at("metrics");
+  EXPECT_EQ(metrics.at("fraction_failing").get<double>(), 0.12);
+  EXPECT_EQ(metrics.at("count_fail").get<std::size_t>(), 12u);
+  EXPECT_FALSE(metrics.contains("fraction_over"));
+}
+
 TEST(JsonResults, RoundTripThroughAFile) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("gooch-json-test-" + std::to_string(getpid()));
@@ -60,6 +76,26 @@ TEST(JsonResults, MalformedInputNamesFileAndField) {
       << error_of(bad_metric);
   EXPECT_NE(error_of(R"({"version": 99, "cases": []})").find("version"), std::string::npos);
   EXPECT_THROW(read_results("/nonexistent/results.json"), Error);
+}
+
+// A version 1 file (written before the rename) held the same value as
+// "fraction_over" and still reads; a version 2 file must use the new name.
+TEST(JsonResults, VersionOneFilesReadTheirFailingFraction) {
+  RunResults run = sample_run();
+  run.cases[0].metrics->fraction_failing = 0.25;
+  nlohmann::json j = nlohmann::json::parse(results_to_json(run));
+  EXPECT_EQ(j.at("version").get<int>(), 2);
+  for (nlohmann::json& c : j["cases"]) {
+    if (!c.contains("metrics")) continue;
+    nlohmann::json& metrics = c["metrics"];
+    metrics["fraction_over"] = metrics.at("fraction_failing");
+    metrics.erase("fraction_failing");
+  }
+  EXPECT_NE(error_of(j.dump()).find("cases[0].metrics.fraction_failing"), std::string::npos) << error_of(j.dump());
+  j["version"] = 1;
+  const RunResults back = results_from_json(j.dump(), "v1.json");
+  EXPECT_EQ(back.cases[0].metrics->fraction_failing, 0.25);
+  EXPECT_EQ(back, run);
 }
 
 TEST(JsonResults, WarningsAreAnArrayOfStringsAndOptional) {
