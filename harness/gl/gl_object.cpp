@@ -52,6 +52,8 @@ GLuint Framebuffer::create() { return generate(glGenFramebuffers, "glGenFramebuf
 void Framebuffer::destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
 GLuint Renderbuffer::create() { return generate(glGenRenderbuffers, "glGenRenderbuffers"); }
 void Renderbuffer::destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
+GLuint Query::create() { return generate(glGenQueries, "glGenQueries"); }
+void Query::destroy(GLuint id) { glDeleteQueries(1, &id); }
 GLuint Program::create() { return require_name(glCreateProgram(), "glCreateProgram"); }
 void Program::destroy(GLuint id) { glDeleteProgram(id); }
 GLuint Shader::create(GLenum stage) { return require_name(glCreateShader(stage), "glCreateShader"); }

@@ -1,7 +1,7 @@
 #pragma once
 // Move-only owners of GL objects, in the manner of Magnum's GL::Buffer or
 // GL::Texture: every buffer, texture, vertex array, framebuffer,
-// renderbuffer, program and shader gooch makes is held by one of these from
+// renderbuffer, query, program and shader gooch makes is held by one of these from
 // the call that creates it, so no error path leaks one. A class that owns
 // several holds them as members, so a constructor that throws half-way
 // destroys what it had already made (C++ destroys the constructed members).
@@ -105,6 +105,10 @@ struct Renderbuffer {
   static GLuint create();
   static void destroy(GLuint id);
 };
+struct Query {
+  static GLuint create();
+  static void destroy(GLuint id);
+};
 struct Program {
   static GLuint create();
   static void destroy(GLuint id);
@@ -120,6 +124,7 @@ using Texture = Object<kind::Texture>;
 using VertexArray = Object<kind::VertexArray>;
 using Framebuffer = Object<kind::Framebuffer>;
 using Renderbuffer = Object<kind::Renderbuffer>;
+using Query = Object<kind::Query>;
 using ProgramObject = Object<kind::Program>;  // render::Program is the linked program built on one
 using Shader = Object<kind::Shader>;
 

@@ -41,6 +41,33 @@ gl::Context* shared_context(const std::string& backend, std::string* why) {
   return it->second.context.get();
 }
 
+GlWorkQuery::GlWorkQuery() : primitives_(gl::Query::create()), samples_(gl::Query::create()) {
+  using namespace gooch::gl;
+  glBeginQuery(GL_PRIMITIVES_GENERATED, primitives_.id());
+  glBeginQuery(GL_SAMPLES_PASSED, samples_.id());
+  open_ = true;
+}
+
+GlWorkQuery::~GlWorkQuery() {
+  if (open_) finish();
+}
+
+GlWork GlWorkQuery::finish() {
+  using namespace gooch::gl;
+  if (open_) {
+    glEndQuery(GL_PRIMITIVES_GENERATED);
+    glEndQuery(GL_SAMPLES_PASSED);
+    open_ = false;
+  }
+  GlWork w;
+  GLuint64 value = 0;
+  glGetQueryObjectui64v(primitives_.id(), GL_QUERY_RESULT, &value);  // waits for the result
+  w.primitives = value;
+  glGetQueryObjectui64v(samples_.id(), GL_QUERY_RESULT, &value);
+  w.samples = value;
+  return w;
+}
+
 void GlTest::SetUp() {
   std::string why;
   context = shared_context(backend(), &why);

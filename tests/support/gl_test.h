@@ -8,9 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 
 #include "harness/gl/context.h"
+#include "harness/gl/gl_object.h"
 
 namespace gooch::testing {
 
@@ -20,6 +22,33 @@ namespace gooch::testing {
 gl::Context* shared_context(const std::string& backend, std::string* why);
 
 bool running_in_ci();
+
+// What GL did between construction and finish(), as GL itself counts it, so
+// a test of a pass can fail when the pass silently draws nothing:
+//   primitives: GL_PRIMITIVES_GENERATED, primitives out of the last vertex
+//               processing stage (a geometry shader's output where there is
+//               one: the line pass's quads, two triangles a segment);
+//   samples:    GL_SAMPLES_PASSED, samples that passed the depth test (every
+//               sample of a multisample target; fragments a shader discards
+//               do not count; blits and clears are not draws and add none).
+// Only one query of each target can be active, so these cannot nest, and
+// the harness itself begins none.
+struct GlWork {
+  std::uint64_t primitives = 0;
+  std::uint64_t samples = 0;
+};
+class GlWorkQuery {
+ public:
+  GlWorkQuery();  // begins both queries in the current context
+  ~GlWorkQuery();
+  GlWorkQuery(const GlWorkQuery&) = delete;
+  GlWorkQuery& operator=(const GlWorkQuery&) = delete;
+  GlWork finish();  // ends them and waits for GL's results
+
+ private:
+  gl::Query primitives_, samples_;
+  bool open_ = false;
+};
 
 class GlTest : public ::testing::Test {
  protected:

@@ -1,5 +1,7 @@
 // The render plan: only the passes a case needs, checked through the plan
-// and through the objects the renderer actually made (not through timing).
+// and through what the renderer did in GL: the objects it made, and GL's own
+// count of the primitives and samples it drew (GL_PRIMITIVES_GENERATED,
+// GL_SAMPLES_PASSED), not through timing and not through the plan's flags.
 #include <gtest/gtest.h>
 
 #include "harness/runner/case_renderer.h"
@@ -9,11 +11,14 @@
 namespace gooch::runner {
 namespace {
 
-suite::CaseSpec make_case(const std::string& lighting_model, bool edges, int samples) {
+suite::CaseSpec make_case(const std::string& lighting_model, const std::string& edges, int samples) {
   const std::string text = std::string("[[case]]\nname = \"c\"\nmodel = { procedural = \"cube\", tessellation = 1 }\n") +
                            "resolution = 48\nsamples = " + std::to_string(samples) + "\nlighting = { model = \"" +
-                           lighting_model + "\" }\nedges = " + (edges ? "true" : "false") + "\n";
+                           lighting_model + "\" }\nedges = " + edges + "\n";
   return suite::parse_suite(text, "/tmp/plan/suite.toml").cases.at(0);
+}
+suite::CaseSpec make_case(const std::string& lighting_model, bool edges, int samples) {
+  return make_case(lighting_model, std::string(edges ? "true" : "false"), samples);
 }
 
 TEST(RenderPlan, OnlyThePassesACaseNeeds) {
@@ -48,32 +53,93 @@ TEST(RenderPlan, FaceNormalFallbackOnlyWhereNormalsCanVanish) {
 
 class GlCaseRendererTest : public testing::GlTest {};
 
-TEST_F(GlCaseRendererTest, ObjectCountsFollowThePlan) {
+// Renders `c` and returns what GL counted while it did.
+testing::GlWork render_counted(GlCaseRenderer& renderer, const suite::CaseSpec& c, ImageF* image = nullptr) {
+  renderer.context().make_current();
+  testing::GlWorkQuery query;
+  ImageF out = renderer.render(c);
+  if (image) *image = std::move(out);
+  return query.finish();
+}
+
+TEST_F(GlCaseRendererTest, CountsAreWhatGlDid) {
   GlCaseRenderer renderer(*context);
-  const ImageF a = renderer.render(make_case("lambert", false, 1));
+  const suite::CaseSpec lambert = make_case("lambert", false, 1);
+  ImageF a;
+  const testing::GlWork plain = render_counted(renderer, lambert, &a);
+  const std::uint64_t triangles = renderer.mesh(lambert.model).triangle_count();
+  ASSERT_GT(triangles, 0u);
   EXPECT_EQ(a.width, 48);
+  // One surface draw: every triangle of the mesh went through GL, and some
+  // of its samples reached the target.
+  EXPECT_EQ(plain.primitives, triangles);
+  EXPECT_GT(plain.samples, 0u);
+  EXPECT_EQ(renderer.counts().surface_draws, 1);
   EXPECT_EQ(renderer.counts().line_passes_drawn, 0);
   EXPECT_EQ(renderer.counts().edge_classifications, 0);
   EXPECT_EQ(renderer.counts().stripe_tables_bound, 0);
-  EXPECT_EQ(renderer.counts().multisample_targets_made, 0);
+  EXPECT_EQ(renderer.counts().multisample_targets_made, 0);  // GL_RENDERBUFFER_SAMPLES 0: no multisample storage
   EXPECT_EQ(renderer.counts().targets_made, 1);
 
   // The cube's creased normals cannot vanish: the renderer's plan knows it from the mesh.
-  EXPECT_FALSE(renderer.plan(make_case("lambert", false, 1)).face_normal_fallback);
+  EXPECT_FALSE(renderer.plan(lambert).face_normal_fallback);
 
-  renderer.render(make_case("lambert", false, 1));  // same spec: everything reused
+  const testing::GlWork again = render_counted(renderer, lambert);  // same spec: everything reused
+  EXPECT_EQ(again.primitives, plain.primitives);
+  EXPECT_EQ(again.samples, plain.samples);
   EXPECT_EQ(renderer.counts().meshes_loaded, 1);
   EXPECT_EQ(renderer.counts().meshes_uploaded, 1);
   EXPECT_EQ(renderer.counts().programs_built, 1);
   EXPECT_EQ(renderer.counts().targets_made, 1);
+  EXPECT_EQ(renderer.counts().surface_draws, 2);
 
-  renderer.render(make_case("metal", true, 4));
+  // Metal with every edge class at 4 samples: the surface, then the line
+  // pass's quads (a geometry shader's output) over it, into four samples a
+  // pixel.
+  const testing::GlWork metal = render_counted(renderer, make_case("metal", true, 4));
+  EXPECT_GT(metal.primitives, triangles);
+  EXPECT_GT(metal.samples, 3 * plain.samples);
   EXPECT_EQ(renderer.counts().line_passes_drawn, 1);
   EXPECT_EQ(renderer.counts().edge_classifications, 1);
   EXPECT_EQ(renderer.counts().stripe_tables_bound, 1);
   EXPECT_EQ(renderer.counts().multisample_targets_made, 1);
   EXPECT_EQ(renderer.counts().meshes_loaded, 1);  // the cube again
   EXPECT_EQ(renderer.counts().programs_built, 2);
+
+  // The two-light approximation draws the mesh twice (SIG98 section 6): the
+  // lights, then the blended highlights.
+  const testing::GlWork two = render_counted(renderer, make_case("two_light", false, 1));
+  EXPECT_EQ(two.primitives, 2 * triangles);
+  EXPECT_EQ(renderer.counts().surface_draws, 5);
+}
+
+// The plan asks for a line class; GL draws only what exists. A closed cube
+// has no boundary edges, so a boundaries-only line pass issues no draw: GL
+// sees the surface's triangles and nothing more, and the count says so.
+TEST_F(GlCaseRendererTest, ALinePassWithNothingToDrawDrawsNothing) {
+  GlCaseRenderer renderer(*context);
+  const suite::CaseSpec boundaries_only = make_case("lambert", std::string("{ boundaries = true }"), 1);
+  const RenderPlan plan = renderer.plan(boundaries_only);
+  ASSERT_TRUE(plan.boundaries);
+  ASSERT_TRUE(plan.lines());
+  const testing::GlWork work = render_counted(renderer, boundaries_only);
+  EXPECT_EQ(work.primitives, renderer.mesh(boundaries_only.model).triangle_count());
+  EXPECT_EQ(renderer.counts().line_passes_drawn, 0);
+  EXPECT_EQ(renderer.counts().edge_classifications, 1);  // the search for boundaries did run
+}
+
+// ITI's back faces drawn as lines: the whole mesh a second time, after the
+// surface, and some of it visible.
+TEST_F(GlCaseRendererTest, BackFaceSilhouettesDrawTheMeshAgain) {
+  GlCaseRenderer renderer(*context);
+  const suite::CaseSpec surface = make_case("lambert", false, 1);
+  const testing::GlWork plain = render_counted(renderer, surface);
+  const suite::CaseSpec lines = make_case("lambert", std::string("{ silhouettes = true, method = \"backface_lines\" }"), 1);
+  ASSERT_TRUE(renderer.plan(lines).backface_silhouettes);
+  const testing::GlWork work = render_counted(renderer, lines);
+  EXPECT_EQ(work.primitives, 2 * renderer.mesh(lines.model).triangle_count());
+  EXPECT_GT(work.samples, plain.samples);
+  EXPECT_EQ(renderer.counts().backface_passes_drawn, 1);
 }
 
 // The table's largest level of each procedural shape is not only accepted
