@@ -160,7 +160,7 @@ TEST_F(CompareCommand, UnrelatedImagesFail) {
   const GoochRun r = run_gooch({"compare", file("a.png", picture()), file("b.png", other), "--flip", "--json"});
   EXPECT_EQ(r.code, 2);
   const nlohmann::json j = json_of(r);
-  EXPECT_GT(j["metrics"]["fraction_over"].get<double>(), 0.9);
+  EXPECT_GT(j["metrics"]["fraction_failing"].get<double>(), 0.9);
   EXPECT_GT(j["flip"]["mean"].get<double>(), 0.3);
 }
 
