@@ -37,11 +37,13 @@ include(GoochLayers)
 # only the layers it names under USES (and what those use). GL_FREE layers
 # never see GL or EGL, OIIO_FREE ones never OpenImageIO: checked over the
 # link graph when this file is configured and over every #include line by the
-# CTest test layering.includes (cmake/GoochLayers.cmake).
+# CTest test layering.includes (cmake/GoochLayers.cmake). AVOIDS names
+# headers of a used layer that a layer still may not include.
 #          layer     folder            restrictions        may use
 gooch_layer(core     harness/core      GL_FREE OIIO_FREE)  # errors and exit codes, case status, files, threads
 gooch_layer(image    harness/image     GL_FREE OIIO_FREE)  # images in memory, no I/O
-gooch_layer(compare  harness/compare   GL_FREE OIIO_FREE  USES image core)  # metrics, the pass rule, FLIP
+gooch_layer(compare  harness/compare   GL_FREE OIIO_FREE  USES image core  # metrics, the pass rule, FLIP; its own verdict,
+            AVOIDS harness/core/error.h harness/core/status.h)         # never the runner's status or exit codes
 gooch_layer(image_io harness/image_io  GL_FREE            USES image core)  # image files: PNG (libspng), the rest through OpenImageIO as a module
 gooch_layer(lighting lighting          GL_FREE OIIO_FREE  USES core)        # the paper's models, CPU twins of the GLSL
 gooch_layer(models   models            GL_FREE OIIO_FREE  USES core)        # meshes, import, edges

@@ -1,11 +1,14 @@
 # The layers of gooch and the rule between them, enforced twice:
 #
-#   gooch_layer(<name> <folder> [TARGET <target>] [GL_FREE] [OIIO_FREE] [USES <layer>...])
+#   gooch_layer(<name> <folder> [TARGET <target>] [GL_FREE] [OIIO_FREE] [USES <layer>...]
+#               [AVOIDS <header>...])
 #     declares a layer: its folder, its library (gooch_<name> unless TARGET
 #     says otherwise) and the layers it may use. A layer may use what its
 #     USES name and, through them, what they use (PUBLIC links propagate).
 #     GL_FREE: nothing of GL or EGL may reach it (no gooch_gl, no libEGL, no
-#     GL/EGL headers); OIIO_FREE: nothing of OpenImageIO either.
+#     GL/EGL headers); OIIO_FREE: nothing of OpenImageIO either. AVOIDS:
+#     headers of a layer it uses that it may still not include (compare uses
+#     core's threads but not its exit codes or case status).
 #
 #   gooch_forbid(<target> [GL] [OIIO])
 #     the same restriction for a target outside the table (a test binary).
@@ -29,7 +32,7 @@ define_property(GLOBAL PROPERTY GOOCH_LAYERS BRIEF_DOCS "gooch layers in declara
 define_property(GLOBAL PROPERTY GOOCH_FORBIDDING BRIEF_DOCS "targets with gooch_forbid" FULL_DOCS "gooch_forbid")
 
 function(gooch_layer name folder)
-  cmake_parse_arguments(L "GL_FREE;OIIO_FREE" "TARGET" "USES" ${ARGN})
+  cmake_parse_arguments(L "GL_FREE;OIIO_FREE" "TARGET" "USES;AVOIDS" ${ARGN})
   if(NOT L_TARGET)
     set(L_TARGET gooch_${name})
   endif()
@@ -52,6 +55,7 @@ function(gooch_layer name folder)
   set_property(GLOBAL PROPERTY GOOCH_LAYER_${name}_REACH "${reach}")
   set_property(GLOBAL PROPERTY GOOCH_LAYER_${name}_GL_FREE ${L_GL_FREE})
   set_property(GLOBAL PROPERTY GOOCH_LAYER_${name}_OIIO_FREE ${L_OIIO_FREE})
+  set_property(GLOBAL PROPERTY GOOCH_LAYER_${name}_AVOIDS "${L_AVOIDS}")
 endfunction()
 
 function(gooch_forbid target)
@@ -141,6 +145,7 @@ function(gooch_check_layers)
     get_property(reach GLOBAL PROPERTY GOOCH_LAYER_${layer}_REACH)
     get_property(gl_free GLOBAL PROPERTY GOOCH_LAYER_${layer}_GL_FREE)
     get_property(oiio_free GLOBAL PROPERTY GOOCH_LAYER_${layer}_OIIO_FREE)
+    get_property(avoids GLOBAL PROPERTY GOOCH_LAYER_${layer}_AVOIDS)
     if(NOT TARGET ${target})
       list(APPEND errors "layer ${layer}: its target ${target} does not exist")
       continue()
@@ -168,9 +173,10 @@ function(gooch_check_layers)
     if(oiio_free)
       _gooch_check_forbidden(${target} "${closure}" "OpenImageIO" "${GOOCH_OIIO_LINK_PATTERNS}" errors)
     endif()
-    # One line a layer for the include scan: name;folder;gl_free;oiio_free;reach folders
+    # One line a layer for the include scan: name|folder|gl_free|oiio_free|reach folders|avoided headers
     string(REPLACE ";" "," reach_folders "${reach_folders}")
-    list(APPEND table "${layer}|${folder}|${gl_free}|${oiio_free}|${reach_folders}")
+    string(REPLACE ";" "," avoids "${avoids}")
+    list(APPEND table "${layer}|${folder}|${gl_free}|${oiio_free}|${reach_folders}|${avoids}")
   endforeach()
   get_property(forbidding GLOBAL PROPERTY GOOCH_FORBIDDING)
   foreach(target IN LISTS forbidding)

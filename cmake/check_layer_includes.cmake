@@ -2,6 +2,7 @@
 # #include line of every C++ file of every layer's folder must name
 #   - a header of the layer itself or of a layer it may use, for quoted
 #     includes of the project (harness/..., lighting/..., models/...), and
+#     none of the headers the layer avoids (gooch_layer AVOIDS), and
 #   - for a GL-free layer, no GL, EGL or KHR header (<GL/...>, <EGL/...>,
 #     <KHR/...>, <GLES...>), and for an OpenImageIO-free one no
 #     <OpenImageIO/...>.
@@ -10,7 +11,7 @@
 #
 #   cmake -DROOT=<source dir> -DTABLE=<build dir>/gooch_layers.txt -P check_layer_includes.cmake
 #
-# TABLE has one line a layer: name|folder|gl_free|oiio_free|folders,it,may,use
+# TABLE has one line a layer: name|folder|gl_free|oiio_free|folders,it,may,use[|avoided,headers]
 # (written by gooch_check_layers at configure time).
 
 cmake_minimum_required(VERSION 3.25)
@@ -39,6 +40,11 @@ foreach(line IN LISTS lines)
   if(n GREATER 4)
     list(GET f 4 reach)
     string(REPLACE "," ";" reach "${reach}")
+  endif()
+  set(avoids "")
+  if(n GREATER 5)
+    list(GET f 5 avoids)
+    string(REPLACE "," ";" avoids "${avoids}")
   endif()
   set(allowed ${folder} ${reach})
   file(GLOB_RECURSE sources RELATIVE ${ROOT} ${ROOT}/${folder}/*.h ${ROOT}/${folder}/*.cpp ${ROOT}/${folder}/*.inc)
@@ -73,7 +79,9 @@ foreach(line IN LISTS lines)
             set(target_folder ${other})
           endif()
         endforeach()
-        if(target_folder STREQUAL "")
+        if(path IN_LIST avoids)
+          list(APPEND errors "${source}: layer ${layer} may not include \"${path}\" (it avoids that header)")
+        elseif(target_folder STREQUAL "")
           list(APPEND errors "${source}: #include \"${path}\" is in no layer")
         elseif(NOT target_folder IN_LIST allowed)
           list(APPEND errors "${source}: layer ${layer} may not include \"${path}\" (layer folder ${target_folder})")

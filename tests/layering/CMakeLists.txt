@@ -8,13 +8,14 @@ add_test(NAME layering.includes
                  -P ${root}/cmake/check_layer_includes.cmake)
 set_tests_properties(layering.includes PROPERTIES LABELS unit)
 
-# The include scan on a made-up tree: a GL-free layer that includes GL.
+# The include scan on a made-up tree: a GL-free layer that includes GL, and
+# compare including the case status it avoids.
 set(fixture ${CMAKE_CURRENT_SOURCE_DIR}/include_violation)
 add_test(NAME layering.includes-detects-a-violation
          COMMAND ${CMAKE_COMMAND} -DROOT=${fixture} -DTABLE=${fixture}/layers.txt
                  -P ${root}/cmake/check_layer_includes.cmake)
 set_tests_properties(layering.includes-detects-a-violation PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "GL-free but includes <GL/glcorearb.h>.*may not include \"harness/gl/gl.h\"")
+  PASS_REGULAR_EXPRESSION "GL-free but includes <GL/glcorearb.h>.*may not include \"harness/gl/gl.h\".*may not include \"harness/core/status.h\" \\(it avoids that header\\)")
 
 # The link check on a made-up project: its configure must stop.
 add_test(NAME layering.links-detects-a-violation
