@@ -2,7 +2,7 @@
 // FLIP, in pixels a second, on images that differ everywhere by small
 // amounts (the case of a render against its reference), and, with a shift
 // radius, by more than the threshold, where every pixel runs the shift test.
-// Both run rows on several threads (harness/compare/parallel_rows.h), so the
+// Both run rows on several threads (harness/core/parallel_for.h), so the
 // rates are per second of wall-clock time (UseRealTime), not of the main
 // thread's CPU time.
 #include <benchmark/benchmark.h>

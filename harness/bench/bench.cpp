@@ -273,10 +273,6 @@ Timing summarize_times(std::vector<double> times_ms) {
   return {median_of(std::move(times_ms)), min};
 }
 
-Timing time_frames(const std::function<void()>& frame, int repeat) {
-  return time_frames_interleaved({frame}, repeat).front();
-}
-
 std::vector<Timing> time_frames_interleaved(const std::vector<std::function<void()>>& frames, int repeat) {
   for (const auto& frame : frames) frame();  // warm-up: shader compiles, target allocation, first-use costs
   std::vector<std::vector<double>> times(frames.size());

@@ -81,9 +81,8 @@ struct Timing {
 };
 // Median (mean of the middle two for an even count) and minimum; both 0 when empty.
 Timing summarize_times(std::vector<double> times_ms);
-// Runs `frame` once to warm up, then `repeat` times, timing each with a steady clock.
-Timing time_frames(const std::function<void()>& frame, int repeat);
-// The same for several frames at once, interleaved: each warms up once, then
+// Runs each of several frames once to warm up, then `repeat` rounds, timing
+// each frame with a steady clock, interleaved: each warms up once, then
 // every round runs each frame in turn, so that drift in the machine's load or
 // clock over a measurement reaches all of them alike and their ratios (a
 // configuration against its floors) stay fair. One Timing a frame, in order.

@@ -31,7 +31,7 @@
 //   drawn, so at least half its coverage is missed) and its width follows the
 //   surface, not glLineWidth: it holds where GPUs clamp lines.
 //
-// What they cannot do, measured in tests/harness/render/backface_silhouette_pass_test.cpp
+// What they cannot do, measured in tests/harness/runner/silhouette_methods_test.cpp
 // and documented in README.md: they find silhouettes only (no creases, no
 // boundaries: those come from the edge lists); an open mesh shows its back
 // faces through its openings, and the pass paints every visible back face;

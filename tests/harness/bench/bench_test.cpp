@@ -77,10 +77,15 @@ TEST(BenchTiming, MedianAndMinimum) {
   const Timing even = summarize_times({4, 1, 3, 2});
   EXPECT_DOUBLE_EQ(even.median_ms, 2.5);
   EXPECT_DOUBLE_EQ(even.min_ms, 1);
-  int calls = 0;
-  const Timing t = time_frames([&] { ++calls; }, 5);
-  EXPECT_EQ(calls, 6);  // one warm-up run, then five timed
-  EXPECT_LE(t.min_ms, t.median_ms);
+  int calls[2] = {0, 0};
+  std::vector<int> order;
+  const auto frame = [&](int id) { return [&, id] { ++calls[id], order.push_back(id); }; };
+  const std::vector<Timing> t = time_frames_interleaved({frame(0), frame(1)}, 5);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(calls[0], 6);  // one warm-up run each, then five timed rounds
+  EXPECT_EQ(calls[1], 6);
+  EXPECT_EQ(order, (std::vector<int>{0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1}));  // interleaved, round by round
+  EXPECT_LE(t[0].min_ms, t[0].median_ms);
 }
 
 TEST(BenchCsv, QuotesFieldsWithCommasAndQuotes) {

@@ -134,7 +134,8 @@ TEST_F(GlCaseRendererTest, BackFaceSilhouettesDrawTheMeshAgain) {
   GlCaseRenderer renderer(*context);
   const suite::CaseSpec surface = make_case("lambert", false, 1);
   const testing::GlWork plain = render_counted(renderer, surface);
-  const suite::CaseSpec lines = make_case("lambert", std::string("{ silhouettes = true, method = \"backface_lines\" }"), 1);
+  const suite::CaseSpec lines =
+      make_case("lambert", std::string("{ silhouettes = true, method = \"backface_lines\" }"), 1);
   ASSERT_TRUE(renderer.plan(lines).backface_silhouettes);
   const testing::GlWork work = render_counted(renderer, lines);
   EXPECT_EQ(work.primitives, 2 * renderer.mesh(lines.model).triangle_count());
