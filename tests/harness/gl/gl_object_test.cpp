@@ -54,6 +54,15 @@ TEST_F(GlObjects, EveryKindIsMadeAndDeleted) {
     VertexArray vao = VertexArray::create();
     Framebuffer fbo = Framebuffer::create();
     Renderbuffer rb = Renderbuffer::create();
+    Query query = Query::create();
+    // A query name becomes an object when first begun.
+    glBeginQuery(GL_SAMPLES_PASSED, query.id());
+    glEndQuery(GL_SAMPLES_PASSED);
+    EXPECT_EQ(glIsQuery(query.id()), GL_TRUE);
+    EXPECT_EQ(live_object_count(), live + 6);
+    const GLuint query_id = query.id();
+    query.reset();
+    EXPECT_EQ(glIsQuery(query_id), GL_FALSE);
     // Names of these kinds become objects when first bound.
     glBindBuffer(GL_ARRAY_BUFFER, buffer.id());
     glBindTexture(GL_TEXTURE_2D, texture.id());

@@ -132,6 +132,20 @@ TEST_F(GlRenderTarget, OneByOneAndFourSamplesWork) {
   EXPECT_EQ(img.at(0, 0, 2), 0.125f);
 }
 
+// What GL allocated, not what was asked: GL_RENDERBUFFER_SAMPLES of the
+// storage draws go to (0 for single-sample storage, at least the count asked
+// for otherwise).
+TEST_F(GlRenderTarget, AllocatedSamplesAreGlsAnswer) {
+  const RenderTarget single({4, 4, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 1});
+  EXPECT_EQ(single.allocated_samples(), 0);
+  const RenderTarget four({4, 4, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 4});
+  EXPECT_GE(four.allocated_samples(), 4);
+  GLint bound = 0;
+  four.bind_for_drawing();
+  glGetIntegerv(GL_SAMPLES, &bound);  // of the framebuffer bound for drawing
+  EXPECT_EQ(bound, four.allocated_samples());
+}
+
 TEST_F(GlRenderTarget, SameSceneIsBitIdenticalOnEglAndOsmesa) {
   std::string why;
   gl::Context* egl = testing::shared_context("egl-device", &why);
