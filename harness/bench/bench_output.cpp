@@ -228,26 +228,22 @@ std::string index_page(const std::vector<BenchRow>& rows, const std::string& sui
   using report::url_path;
   std::ostringstream p;
   const std::string title = "gooch bench: " + suite_name;
-  p << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
-    << "<title>" << escape_html(title) << "</title>\n"
-    << "<style>body{font-family:sans-serif;margin:1em}table{border-collapse:collapse;font-size:85%}"
-       "td,th{border:1px solid #bbb;padding:2px 6px;text-align:right}td.t{text-align:left}tr.front{background:#efe}"
-       "img{max-width:100%}</style>\n</head>\n<body>\n"
+  p << report::html_page_start(title)  // the report's style sheet (harness/report/report.css)
     << "<h1>" << escape_html(title) << "</h1>\n"
     << "<p>Median frame time (render, resolve, readback) against the error from the ground truth; each case's "
        "Pareto front is the line. Floors: the same mesh and target with a constant-colour shader, and a frame that "
        "only clears and reads back. Tables: <a href=\""
     << url_path(files.csv.filename().string()) << "\">bench.csv</a>, <a href=\""
     << url_path(files.json.filename().string()) << "\">bench.json</a>.</p>\n"
-    << "<p><a href=\"" << url_path(files.plot.filename().string()) << "\"><img src=\""
+    << "<p><a href=\"" << url_path(files.plot.filename().string()) << "\"><img class=\"plot\" src=\""
     << url_path(files.plot.filename().string()) << "\" alt=\"frame time against error\"/></a></p>\n";
   if (!files.line_plot.empty()) {
     p << "<p>Silhouette methods (knob <code>silhouettes</code>): frame time against the line coverage error (missed "
          "plus extra line pixels against the truth's exact silhouettes, over the truth's) and mean FLIP.</p>\n"
-      << "<p><a href=\"" << url_path(files.line_plot.filename().string()) << "\"><img src=\""
+      << "<p><a href=\"" << url_path(files.line_plot.filename().string()) << "\"><img class=\"plot\" src=\""
       << url_path(files.line_plot.filename().string()) << "\" alt=\"silhouette methods: time against error\"/></a></p>\n";
   }
-  p << "<table>\n<tr>";
+  p << "<table class=\"bench\">\n<tr>";
   for (const std::string& c : csv_columns()) p << "<th>" << escape_html(c) << "</th>";
   p << "</tr>\n";
   for (const BenchRow& r : rows) {

@@ -17,6 +17,7 @@
 #include "harness/bench/bench.h"
 #include "harness/bench/bench_output.h"
 #include "harness/core/error.h"
+#include "harness/report/html_report.h"
 #include "harness/suite/suite_file.h"
 #include "tests/support/gl_test.h"
 
@@ -255,6 +256,14 @@ TEST_F(GlBench, TinyRunWritesWellFormedTablesAndPlot) {
   png.read(sig, 8);
   EXPECT_EQ(std::string(sig, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   EXPECT_TRUE(fs::exists(files.index));
+  // The index page is styled by the one report style sheet, and by nothing else.
+  std::ostringstream index_text;
+  index_text << std::ifstream(files.index).rdbuf();
+  const std::string index = index_text.str();
+  EXPECT_NE(index.find(std::string(report::report_asset("report.css"))), std::string::npos);
+  EXPECT_NE(index.find("table.bench"), std::string::npos);
+  EXPECT_EQ(index.find("<style"), index.rfind("<style")) << "one style element";
+  EXPECT_NE(index.find("<table class=\"bench\">"), std::string::npos);
 
   // The silhouette methods: each row with lines has a line coverage error
   // against the truth's exact lines, and the offset method, whose line lies
