@@ -65,92 +65,80 @@ std::optional<compare::CompareResults> header_size_mismatch(const suite::CaseSpe
 
 // Compares one rendered case against its expected image and writes the
 // images the report shows, into `batch` (durable when run_suite commits it,
-// before it returns). Runs on the worker thread.
-report::CaseResult finish_case(const suite::Suite& suite, const suite::CaseSpec& spec, const ImageF& actual,
-                               const ReferenceSource& references, const RunOptions& options,
-                               report::CaseResult result, DurableBatch* batch) {
-  const auto t0 = std::chrono::steady_clock::now();
+// before it returns). Runs on the worker thread; what it throws becomes the
+// case's result in as_case_result.
+void check_case(const suite::CaseSpec& spec, const ImageF& actual, const ReferenceSource& references,
+                const RunOptions& options, DurableBatch* batch, report::CaseResult& result) {
   const profile::Scope timed(profile::Stage::compare);  // what no inner stage (decode, encode, write) takes
   const fs::path images = options.out_dir / "images";
   const std::string stem = file_stem(spec.name);
   ImageF expected;
   std::string label;
-  try {
-    if (!options.against_truth && input_exists(spec.reference)) {
-      // The stored reference (the truth is made at the case's size).
-      if (auto mismatch = header_size_mismatch(spec)) {
-        std::string why;
-        result.status = report::to_status(compare::judge(*mismatch, spec.tolerance, &why));
-        result.message = why;
-        result.metrics = *mismatch;
-        write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
-        result.images["actual"] = "images/" + stem + ".actual.png";
-        result.compare_ms = ms_since(t0);
-        return result;
-      }
-    }
-    if (!references(spec, expected, label)) {
-      result.status = Status::missing_reference;
-      result.message = "no reference image: " + label + " (run gooch bless to create it)";
+  if (!options.against_truth && input_exists(spec.reference)) {
+    // The stored reference (the truth is made at the case's size).
+    if (auto mismatch = header_size_mismatch(spec)) {
+      std::string why;
+      result.status = report::to_status(compare::judge(*mismatch, spec.tolerance, &why));
+      result.message = why;
+      result.metrics = *mismatch;
       write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
       result.images["actual"] = "images/" + stem + ".actual.png";
-      result.compare_ms = ms_since(t0);
-      return result;
+      return;
     }
-    ImageF flip_map;
-    const compare::Tolerance& tolerance = options.against_truth ? spec.truth_tolerance : spec.tolerance;
-    // Against the truth, a user's shader also gets FLIP's heatmap beside the
-    // difference: where it departs from the model, weighted as people see it.
-    const bool want_flip = tolerance.wants_flip() || (options.against_truth && spec.shader.has_value());
-    const compare::CompareResults metrics =
-        compare::compare_images(actual, expected, tolerance, want_flip ? &flip_map : nullptr);
-    std::string why;
-    result.status = report::to_status(compare::judge(metrics, tolerance, &why));
-    result.message = why;
-    result.metrics = metrics;
-    // The reference is shown for every case: copy it (no re-encode) when it
-    // is a file, else encode it.
-    const fs::path ref_copy = images / (stem + ".reference.png");
-    if (label == spec.reference.string() && spec.reference.extension() == ".png") {
-      write_file_atomically(ref_copy, read_input_file(spec.reference, kMaxImageFileBytes, "reference image"), batch);
-    } else {
-      write_image(ref_copy.string(), expected, report_png(), batch);
-    }
-    result.images["reference"] = "images/" + stem + ".reference.png";
-    const bool failed = result.status != Status::pass;
-    if (failed || options.write_all_images) {
-      write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
-      result.images["actual"] = "images/" + stem + ".actual.png";
-    }
-    if (failed && !metrics.size_mismatch) {
-      write_image((images / (stem + ".diff.png")).string(), compare::difference_image(actual, expected),
-                  report_png(), batch);
-      const ImageF mask = compare::error_mask(actual, expected, tolerance);
-      write_image((images / (stem + ".mask.png")).string(), mask, report_png(), batch);
-      result.images["diff"] = "images/" + stem + ".diff.png";
-      result.images["mask"] = "images/" + stem + ".mask.png";
-      if (options.regions) {
-        // Where the failing pixels lie by what the truth knows of them.
-        const ImageF regions = options.regions(spec);
-        if (const std::string where = failing_regions(regions, mask, actual, expected); !where.empty()) {
-          result.message += (result.message.empty() ? "" : "; ") + where;
-        }
-        write_image((images / (stem + ".regions.png")).string(), region_colours(regions), report_png(), batch);
-        result.images["regions"] = "images/" + stem + ".regions.png";
-      }
-    }
-    if (want_flip && !flip_map.empty() && (failed || options.write_all_images)) {
-      write_image((images / (stem + ".flip.png")).string(), compare::magma(flip_map), report_png(), batch);
-      result.images["flip"] = "images/" + stem + ".flip.png";
-    }
-  } catch (const Error& e) {
-    if (e.code() == ExitCode::output) throw;  // a write that failed ends the command (exit 7), see run_suite
-    result.status = Status::error;
-    result.message = e.what();
   }
-  (void)suite;
-  result.compare_ms = ms_since(t0);
-  return result;
+  if (!references(spec, expected, label)) {
+    result.status = Status::missing_reference;
+    result.message = "no reference image: " + label + " (run gooch bless to create it)";
+    write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
+    result.images["actual"] = "images/" + stem + ".actual.png";
+    return;
+  }
+  ImageF flip_map;
+  const compare::Tolerance& tolerance = options.against_truth ? spec.truth_tolerance : spec.tolerance;
+  // Against the truth, a user's shader also gets FLIP's heatmap beside the
+  // difference: where it departs from the model, weighted as people see it.
+  const bool want_flip = tolerance.wants_flip() || (options.against_truth && spec.shader.has_value());
+  const compare::CompareResults metrics =
+      compare::compare_images(actual, expected, tolerance, want_flip ? &flip_map : nullptr);
+  std::string why;
+  result.status = report::to_status(compare::judge(metrics, tolerance, &why));
+  result.message = why;
+  result.metrics = metrics;
+  // The reference is shown for every case: copy it (no re-encode) when it
+  // is a file, else encode it.
+  const fs::path ref_copy = images / (stem + ".reference.png");
+  if (label == spec.reference.string() && spec.reference.extension() == ".png") {
+    write_file_atomically(ref_copy, read_input_file(spec.reference, kMaxImageFileBytes, "reference image"), batch);
+  } else {
+    write_image(ref_copy.string(), expected, report_png(), batch);
+  }
+  result.images["reference"] = "images/" + stem + ".reference.png";
+  const bool failed = result.status != Status::pass;
+  if (failed || options.write_all_images) {
+    write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
+    result.images["actual"] = "images/" + stem + ".actual.png";
+  }
+  if (failed && !metrics.size_mismatch) {
+    write_image((images / (stem + ".diff.png")).string(), compare::difference_image(actual, expected),
+                report_png(), batch);
+    const ImageF mask = compare::error_mask(actual, expected, tolerance);
+    write_image((images / (stem + ".mask.png")).string(), mask, report_png(), batch);
+    result.images["diff"] = "images/" + stem + ".diff.png";
+    result.images["mask"] = "images/" + stem + ".mask.png";
+    if (options.regions) {
+      // Where the failing pixels lie by what the truth knows of them.
+      const ImageF regions = options.regions(spec);
+      if (const std::string where = failing_regions(regions, mask, actual, expected); !where.empty()) {
+        result.message += (result.message.empty() ? "" : "; ") + where;
+      }
+      write_image((images / (stem + ".regions.png")).string(), region_colours(regions), report_png(), batch);
+      result.images["regions"] = "images/" + stem + ".regions.png";
+    }
+  }
+  if (want_flip && !flip_map.empty() && (failed || options.write_all_images)) {
+    write_image((images / (stem + ".flip.png")).string(), compare::magma(flip_map), report_png(), batch);
+    result.images["flip"] = "images/" + stem + ".flip.png";
+  }
 }
 
 // The depth that holds a case's render as GL read it back, in a file of
@@ -175,10 +163,11 @@ std::string colour_note(const suite::CaseSpec& spec) {
                           : "display values, no transfer function (as SIG98 shades)";
 }
 
-report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& spec, const ImageF& actual,
-                              const RunOptions& options,
-                              const Provenance& provenance, report::CaseResult result) {
-  const auto t0 = std::chrono::steady_clock::now();
+// Writes `actual` as the case's reference and its provenance, unless the
+// old reference still passes (and --all was not given). Runs on the worker
+// thread; what it throws becomes the case's result in as_case_result.
+void bless_case(const suite::Suite& suite, const suite::CaseSpec& spec, const ImageF& actual,
+                const RunOptions& options, const Provenance& provenance, report::CaseResult& result) {
   const profile::Scope timed(profile::Stage::compare);
   std::string before = "new";
   if (input_exists(spec.reference)) {
@@ -198,8 +187,7 @@ report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& 
       if (s == compare::Verdict::pass && !options.bless_all) {
         result.status = Status::pass;
         result.message = "kept: within tolerance of the reference";
-        result.compare_ms = ms_since(t0);
-        return result;
+        return;
       }
       char buf[160];
       std::snprintf(buf, sizeof buf, "%s: rms %.5f, max %.4f, %zu pixels over threshold",
@@ -227,11 +215,26 @@ report::CaseResult bless_case(const suite::Suite& suite, const suite::CaseSpec& 
   prov["case"] = spec.name;
   prov["reference"] = spec.reference.filename().string();
   prov["parameters"] = spec.describe();
-  write_text_atomically(prov_path, prov.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  write_text_atomically(prov_path, prov.dump(2) + "\n");
   result.status = Status::pass;
   result.message = "blessed (" + before + ")";
-  result.compare_ms = ms_since(t0);
-  return result;
+}
+
+// render: writes the case's image into the output folder. Runs on the
+// worker thread; what it throws becomes the case's result in as_case_result.
+void write_render(const suite::CaseSpec& spec, const ImageF& image, const RunOptions& options,
+                  report::CaseResult& result) {
+  const bool exr = options.render_format == RenderFormat::exr ||
+                   (options.render_format == RenderFormat::automatic &&
+                    spec.color_format != scene::ColorFormat::rgba8);
+  const char* suffix = exr ? ".exr" : ".png";
+  const std::string path = output_file(options.out_dir, spec.name, suffix).string();
+  WriteOptions w = exact_write_options(spec, suffix);
+  w.metadata["gooch:case"] = spec.name;
+  w.metadata["gooch:colour"] = colour_note(spec);
+  write_image(path, image, w);
+  result.images["actual"] = file_stem(spec.name) + suffix;
+  result.message = "wrote " + path;
 }
 
 // check --images: the image another program rendered for `spec`.
@@ -247,6 +250,204 @@ ImageF read_case_image(const fs::path& dir, const suite::CaseSpec& spec) {
                                      " (or .exr) does not exist");
   }
   return read_image((has_png ? png : exr).string());
+}
+
+// The one place an exception becomes a case's result: `job` fills in
+// `result`; a gooch::Error it throws makes the case `error` with the error's
+// message (what the job had filled in stays). A write that failed
+// (ExitCode::output) is not the case's but the command's: it ends the run
+// (exit 7), as does anything that is not a gooch::Error. `ms`, when given,
+// receives the job's time, thrown or not.
+template <typename Job>
+report::CaseResult as_case_result(report::CaseResult result, double* ms, Job&& job) {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    job(result);
+  } catch (const Error& e) {
+    if (e.code() == ExitCode::output) throw;
+    result.status = Status::error;
+    result.message = e.what();
+  }
+  if (ms) *ms = ms_since(t0);
+  return result;
+}
+template <typename Job>
+report::CaseResult as_case_result(report::CaseResult result, double report::CaseResult::*ms, Job&& job) {
+  double elapsed = 0;
+  result = as_case_result(std::move(result), &elapsed, std::forward<Job>(job));
+  result.*ms = elapsed;
+  return result;
+}
+
+// check --incremental: case -> {inputs hash, reference hash} when it last
+// passed, kept in out_dir/incremental.json.
+class IncrementalState {
+ public:
+  explicit IncrementalState(const RunOptions& options)
+      : enabled_(options.incremental && options.mode == Mode::check), force_(options.force),
+        against_truth_(options.against_truth), path_(options.out_dir / "incremental.json") {
+    if (!enabled_ || !input_exists(path_)) return;
+    // Not a regular file, or over the cap: an input error naming it (exit 6).
+    const std::string text = read_input_file(path_, kMaxResultsFileBytes, "incremental state");
+    try {
+      state_ = nlohmann::json::parse(text);
+      if (!state_.is_object()) state_ = nlohmann::json::object();
+    } catch (const nlohmann::json::exception&) {
+      state_ = nlohmann::json::object();  // a damaged state only costs a full run
+    }
+  }
+
+  // True when `spec` may be skipped: its inputs and reference hash as they
+  // did when it last passed (never with --force). Remembers the hashes for
+  // save(). A case whose inputs cannot be hashed is not skipped: its render
+  // reports what is wrong with it.
+  bool unchanged(const suite::CaseSpec& spec, GlCaseRenderer& renderer) {
+    if (!enabled_) return false;
+    try {
+      const profile::Scope hashing(profile::Stage::incremental);
+      const std::string inputs = hash_inputs(case_inputs(spec, renderer.mesh(spec.model), renderer.context().info()));
+      const std::string reference = against_truth_ ? "truth" : file_hash(spec.reference);
+      hashes_[spec.name] = {inputs, reference};
+      const auto it = state_.find(spec.name);
+      return !force_ && !reference.empty() && it != state_.end() && it->is_object() &&
+             it->value("inputs", "") == inputs && it->value("reference", "") == reference;
+    } catch (const Error&) {
+      return false;
+    }
+  }
+
+  // Keeps the cases that passed (or were unchanged) with their hashes and
+  // forgets the others.
+  void save(const std::vector<report::CaseResult>& cases) {
+    if (!enabled_) return;
+    for (const report::CaseResult& c : cases) {
+      const auto h = hashes_.find(c.name);
+      if ((c.status == Status::pass || c.status == Status::unchanged) && h != hashes_.end()) {
+        state_[c.name] = {{"inputs", h->second.first}, {"reference", h->second.second}};
+      } else {
+        state_.erase(c.name);
+      }
+    }
+    const profile::Scope timed(profile::Stage::report);
+    write_text_atomically(path_, state_.dump(2) + "\n");
+  }
+
+ private:
+  bool enabled_, force_, against_truth_;
+  fs::path path_;
+  nlohmann::json state_ = nlohmann::json::object();
+  std::map<std::string, std::pair<std::string, std::string>> hashes_;  // case -> {inputs, reference}
+};
+
+// Cases in order, each one's finishing (compare, bless or write) on a
+// worker thread while the next one renders; results reach the console and
+// the run in case order.
+class CasePipeline {
+ public:
+  CasePipeline(std::FILE* console, int cases, report::RunResults& run) : console_(console, cases), run_(run) {}
+  ~CasePipeline() = default;  // a pending job is waited for (std::async's future)
+
+  void start(const std::string& case_id) { console_.start(case_id); }
+  // A result known now (unchanged, or an error before finishing).
+  void done(report::CaseResult result) {
+    drain();
+    console_.finish(result);
+    run_.cases.push_back(std::move(result));
+  }
+  // A result that `job` finishes on the worker, after the pending one.
+  void finish_on_worker(std::function<report::CaseResult()> job) {
+    drain();
+    pending_ = std::async(std::launch::async, std::move(job));
+  }
+  // Waits for the pending result; what its job threw is thrown here.
+  void drain() {
+    if (!pending_.valid()) return;
+    report::CaseResult r = [&] {
+      const profile::Scope waiting(profile::Stage::wait);
+      return pending_.get();
+    }();
+    console_.finish(r);
+    run_.cases.push_back(std::move(r));
+  }
+
+ private:
+  report::ConsoleProgress console_;
+  report::RunResults& run_;
+  std::future<report::CaseResult> pending_;
+};
+
+// What one run shares with the jobs that finish its cases.
+struct RunShared {
+  const suite::Suite& suite;
+  const RunOptions& options;
+  const ReferenceSource& references;
+  const Provenance& provenance;
+  DurableBatch& report_images;
+};
+
+// The job that finishes a rendered case in the run's mode, on the worker.
+std::function<report::CaseResult()> finishing_job(const RunShared& run, const suite::CaseSpec& spec, int case_index,
+                                                  ImageF image, report::CaseResult result) {
+  return [&run, &spec, case_index, image = std::move(image), result = std::move(result)]() {
+    const profile::CaseScope worker_case(case_index);
+    return as_case_result(result, &report::CaseResult::compare_ms, [&](report::CaseResult& r) {
+      switch (run.options.mode) {
+        case Mode::check: check_case(spec, image, run.references, run.options, &run.report_images, r); break;
+        case Mode::bless: bless_case(run.suite, spec, image, run.options, run.provenance, r); break;
+        case Mode::render: write_render(spec, image, run.options, r); break;
+      }
+    });
+  };
+}
+
+// Before anything renders: every case's mesh (cached for the run anyway),
+// so a mesh over the resource caps (models/mesh.h) ends the run, exit 9,
+// before anything is written; any other mesh error is its case's, reported
+// when it renders. Then the folders the mode writes into.
+void prepare_run(const suite::Suite& suite, const std::vector<const suite::CaseSpec*>& cases,
+                 GlCaseRenderer& renderer, const RunOptions& options) {
+  for (const suite::CaseSpec* c : cases) {
+    try {
+      renderer.mesh(c->model);
+    } catch (const Error& e) {
+      if (e.code() == ExitCode::unsupported) throw Error(e.code(), "case " + c->name + ": " + e.what());
+    }
+  }
+  if (options.mode == Mode::bless) {
+    // bless writes references and provenance, and only inside the suite's
+    // folder: with --read-outside-suite a reference may lie outside it, and
+    // then nothing is rendered or written (require_inside checks each write
+    // again).
+    for (const suite::CaseSpec* c : cases) {
+      require_inside(c->reference, suite.dir, "bless (case '" + c->name + "')");
+    }
+  } else {
+    ensure_dir(options.out_dir);  // bless has no output folder
+  }
+  if (options.mode == Mode::check) ensure_dir(options.out_dir / "images");
+  // A user's shader is compiled and its bindings checked against what GL
+  // reports before any case renders: a bad binding is the suite's error
+  // (exit 6, naming its file:line), and nothing is rendered half.
+  for (const suite::CaseSpec* spec : cases) renderer.prepare(*spec);
+}
+
+report::RunResults new_run(const suite::Suite& suite, const RunOptions& options, const Provenance& provenance) {
+  report::RunResults run;
+  run.suite = suite.name;
+  run.tool_version = GOOCH_VERSION;
+  run.renderer = provenance.gl_renderer + " (" + provenance.backend + ", " + provenance.driver + ")";
+  run.started_at = utc_timestamp();
+  run.shard = std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count);
+  return run;
+}
+
+report::CaseResult new_case_result(const suite::Suite& suite, const suite::CaseSpec& spec, const RunOptions& options) {
+  report::CaseResult result;
+  result.suite = suite.name;
+  result.name = spec.name;
+  result.tolerance = options.against_truth ? spec.truth_tolerance : spec.tolerance;
+  result.parameters = spec.describe();
+  return result;
 }
 
 }  // namespace
@@ -275,188 +476,52 @@ std::vector<const suite::CaseSpec*> run_cases(const suite::Suite& suite, const R
 report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer, const RunOptions& options,
                              const ReferenceSource& references) {
   const std::vector<const suite::CaseSpec*> cases = run_cases(suite, options);
-  // Every case's mesh first (they are cached for the run anyway): a mesh over
-  // the resource caps (models/mesh.h) ends the run before anything renders or
-  // is written, exit 9; any other mesh error is its case's, reported when it
-  // renders.
-  for (const suite::CaseSpec* c : cases) {
-    try {
-      renderer.mesh(c->model);
-    } catch (const Error& e) {
-      if (e.code() == ExitCode::unsupported) throw Error(e.code(), "case " + c->name + ": " + e.what());
-    }
-  }
-  if (options.mode == Mode::bless) {
-    // bless writes references and provenance, and only inside the suite's
-    // folder: with --read-outside-suite a reference may lie outside it, and
-    // then nothing is rendered or written (require_inside checks each write
-    // again).
-    for (const suite::CaseSpec* c : cases) {
-      require_inside(c->reference, suite.dir, "bless (case '" + c->name + "')");
-    }
-  } else {
-    ensure_dir(options.out_dir);  // bless has no output folder
-  }
-  if (options.mode == Mode::check) ensure_dir(options.out_dir / "images");
+  prepare_run(suite, cases, renderer, options);
   const Provenance provenance = current_provenance(renderer.context().info());
-
-  report::RunResults run;
-  run.suite = suite.name;
-  run.tool_version = GOOCH_VERSION;
-  run.renderer = provenance.gl_renderer + " (" + provenance.backend + ", " + provenance.driver + ")";
-  run.started_at = utc_timestamp();
-  run.shard = std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count);
-
-  // Incremental state: case -> {inputs hash, reference hash} when it last passed.
-  const bool incremental = options.incremental && options.mode == Mode::check;
-  const fs::path state_path = options.out_dir / "incremental.json";
-  nlohmann::json state = nlohmann::json::object();
-  if (incremental && input_exists(state_path)) {
-    // Not a regular file, or over the cap: an input error naming it (exit 6).
-    const std::string text = read_input_file(state_path, kMaxResultsFileBytes, "incremental state");
-    try {
-      state = nlohmann::json::parse(text);
-      if (!state.is_object()) state = nlohmann::json::object();
-    } catch (const nlohmann::json::exception&) {
-      state = nlohmann::json::object();  // a damaged state only costs a full run
-    }
-  }
-  std::map<std::string, std::pair<std::string, std::string>> hashes;  // case -> {inputs, reference}
-
-  // A user's shader is compiled and its bindings checked against what GL
-  // reports before any case renders: a bad binding is the suite's error
-  // (exit 6, naming its file:line), and nothing is rendered half.
-  for (const suite::CaseSpec* spec : cases) renderer.prepare(*spec);
-
+  report::RunResults run = new_run(suite, options, provenance);
+  IncrementalState incremental(options);
   // The report's images are made durable in batches (files.h: one syncfs
   // and cheap fsyncs instead of two fsyncs an image): the worker commits
   // each 16 as it writes them, and the rest are committed after the last
   // case, before run_suite returns and anything says the report exists.
   DurableBatch report_images;
-  report::ConsoleProgress console(options.console, int(cases.size()));
-  std::future<report::CaseResult> pending;
-  const auto collect = [&]() {
-    if (!pending.valid()) return;
-    report::CaseResult r = [&] {
-      const profile::Scope waiting(profile::Stage::wait);
-      return pending.get();
-    }();
-    console.finish(r);
-    run.cases.push_back(std::move(r));
-  };
-
-  for (std::size_t index = 0; index < cases.size(); ++index) {
-    const suite::CaseSpec* spec = cases[index];
-    const int case_index = int(index);
-    const profile::CaseScope this_case(case_index);
-    report::CaseResult result;
-    result.suite = suite.name;
-    result.name = spec->name;
-    result.tolerance = options.against_truth ? spec->truth_tolerance : spec->tolerance;
-    result.parameters = spec->describe();
-    if (options.explain) std::fprintf(options.console, "%s:\n%s", spec->name.c_str(), renderer.plan(*spec).describe().c_str());
-    console.start(result.id());
-    if (incremental) {
-      try {
-        const profile::Scope hashing(profile::Stage::incremental);
-        const std::string inputs = hash_inputs(case_inputs(*spec, renderer.mesh(spec->model), renderer.context().info()));
-        const std::string reference = options.against_truth ? "truth" : file_hash(spec->reference);
-        hashes[spec->name] = {inputs, reference};
-        const auto it = state.find(spec->name);
-        if (!options.force && !reference.empty() && it != state.end() && it->is_object() &&
-            it->value("inputs", "") == inputs && it->value("reference", "") == reference) {
-          result.status = Status::unchanged;
-          result.message = "inputs and reference unchanged since it last passed";
-          result.warnings = renderer.case_warnings(*spec);
-          collect();
-          console.finish(result);
-          run.cases.push_back(std::move(result));
-          continue;
-        }
-      } catch (const Error&) {
-        // The render below reports what is wrong with the case.
+  const RunShared shared{suite, options, references, provenance, report_images};
+  {
+    CasePipeline pipeline(options.console, int(cases.size()), run);
+    for (std::size_t index = 0; index < cases.size(); ++index) {
+      const suite::CaseSpec& spec = *cases[index];
+      const int case_index = int(index);
+      const profile::CaseScope this_case(case_index);
+      report::CaseResult result = new_case_result(suite, spec, options);
+      if (options.explain) {
+        std::fprintf(options.console, "%s:\n%s", spec.name.c_str(), renderer.plan(spec).describe().c_str());
       }
+      pipeline.start(result.id());
+      if (incremental.unchanged(spec, renderer)) {
+        result.status = Status::unchanged;
+        result.message = "inputs and reference unchanged since it last passed";
+        result.warnings = renderer.case_warnings(spec);
+        pipeline.done(std::move(result));
+        continue;
+      }
+      // With --images the image is read, not rendered, and render_ms is the time to read it.
+      const bool from_files = !options.images_dir.empty();
+      std::optional<ImageF> image;
+      result = as_case_result(std::move(result), &report::CaseResult::render_ms, [&](report::CaseResult& r) {
+        image = from_files ? read_case_image(options.images_dir, spec) : renderer.render(spec);
+        if (!from_files) r.warnings = renderer.case_warnings(spec);  // the mesh loaded (and cached) by the render
+      });
+      if (!image) {
+        pipeline.done(std::move(result));
+        continue;
+      }
+      // The previous case's finishing ran while this one rendered.
+      pipeline.finish_on_worker(finishing_job(shared, spec, case_index, std::move(*image), std::move(result)));
     }
-    const auto t0 = std::chrono::steady_clock::now();
-    ImageF image;
-    const bool from_files = !options.images_dir.empty();
-    try {
-      image = from_files ? read_case_image(options.images_dir, *spec) : renderer.render(*spec);
-    } catch (const Error& e) {
-      result.status = Status::error;
-      result.message = e.what();
-      result.render_ms = ms_since(t0);
-      collect();
-      console.finish(result);
-      run.cases.push_back(std::move(result));
-      continue;
-    }
-    result.render_ms = ms_since(t0);  // with --images: the time to read the image
-    if (!from_files) result.warnings = renderer.case_warnings(*spec);  // the mesh loaded (and cached) by the render
-    collect();  // the previous case's comparison ran while this one rendered
-    const suite::CaseSpec& c = *spec;
-    switch (options.mode) {
-      case Mode::check:
-        pending = std::async(std::launch::async, [&suite, &c, &references, &options, &report_images, case_index,
-                                                  img = std::move(image), r = std::move(result)]() mutable {
-          const profile::CaseScope worker_case(case_index);
-          return finish_case(suite, c, img, references, options, std::move(r), &report_images);
-        });
-        break;
-      case Mode::bless:
-        pending = std::async(std::launch::async, [&suite, &c, &options, &provenance, case_index,
-                                                  img = std::move(image), r = std::move(result)]() mutable {
-                               const profile::CaseScope worker_case(case_index);
-                               try {
-                                 return bless_case(suite, c, img, options, provenance, r);
-                               } catch (const Error& e) {
-                                 if (e.code() == ExitCode::output) throw;
-                                 r.status = Status::error;
-                                 r.message = e.what();
-                                 return r;
-                               }
-                             });
-        break;
-      case Mode::render:
-        pending = std::async(std::launch::async, [&c, &options, case_index, img = std::move(image),
-                                                  r = std::move(result)]() mutable {
-          const profile::CaseScope worker_case(case_index);
-          try {
-            const bool exr = options.render_format == RenderFormat::exr ||
-                             (options.render_format == RenderFormat::automatic &&
-                              c.color_format != scene::ColorFormat::rgba8);
-            const char* suffix = exr ? ".exr" : ".png";
-            const std::string path = output_file(options.out_dir, c.name, suffix).string();
-            WriteOptions w = exact_write_options(c, suffix);
-            w.metadata["gooch:case"] = c.name;
-            w.metadata["gooch:colour"] = colour_note(c);
-            write_image(path, img, w);
-            r.images["actual"] = file_stem(c.name) + suffix;
-            r.message = "wrote " + path;
-          } catch (const Error& e) {
-            if (e.code() == ExitCode::output) throw;
-            r.status = Status::error;
-            r.message = e.what();
-          }
-          return r;
-        });
-        break;
-    }
+    pipeline.drain();
   }
-  collect();
   report_images.commit();
-  if (incremental) {
-    for (const report::CaseResult& c : run.cases) {
-      const auto h = hashes.find(c.name);
-      if ((c.status == Status::pass || c.status == Status::unchanged) && h != hashes.end()) {
-        state[c.name] = {{"inputs", h->second.first}, {"reference", h->second.second}};
-      } else {
-        state.erase(c.name);
-      }
-    }
-    const profile::Scope timed(profile::Stage::report);
-    write_text_atomically(state_path, state.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  }
+  incremental.save(run.cases);
   std::fprintf(options.console, "%s\n", report::summary_line(run).c_str());
   return run;
 }
