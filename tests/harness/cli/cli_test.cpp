@@ -209,6 +209,14 @@ TEST_F(GlUserShaderCheck, ABindingOfNoActiveUniformIsAWarningOfTheCase) {
   const nlohmann::json j = nlohmann::json::parse(f);
   const std::string warnings = j["cases"][0]["warnings"].dump();
   EXPECT_NE(warnings.find("'uExposure' names no active uniform"), std::string::npos) << warnings;
+  // The report shows the user's files and bindings beside the lighting parameters the truth uses.
+  std::ifstream h(dir_ / "out" / "index.html");
+  std::stringstream html;
+  html << h.rdbuf();
+  for (const char* row : {"shader.fragment", "shaders/world/npr.frag, shaders/world/lighting.glsl",
+                          "shader.uniforms.lights[0].position", "light_position_world", "lighting.kd"}) {
+    EXPECT_NE(html.str().find(row), std::string::npos) << row;
+  }
 }
 
 TEST_F(GlUserShaderCheck, ASyntaxErrorInAnIncludedFileNamesItsLine) {

@@ -261,6 +261,60 @@ TEST_F(GlUserProgram, LocationsTheUserFixedReachTheMeshAndTheTarget) {
   EXPECT_EQ(img.at(0, 0, 1), 0);  // outside the quad: the clear
 }
 
+// Every element of a basic-type array is bound by its name, and constants,
+// ivec2 and bool reach the program as the suite wrote them.
+TEST_F(GlUserProgram, ArrayElementsIntegerVectorsBooleansAndMatricesAreSet) {
+  const fs::path vert = write("k.vert", "#version 330 core\nin vec3 p;\nvoid main() { gl_Position = vec4(p.xy, 0.0, 1.0); }\n");
+  const fs::path frag = write("k.frag",
+                              "#version 330 core\nuniform float w[3];\nuniform ivec2 vp;\nuniform bool flag;\n"
+                              "uniform mat3 m;\nout vec4 c;\n"
+                              "void main() { c = vec4(w[0] + w[1] + w[2], float(vp.x) / 100.0, flag ? 1.0 : 0.0, m[1][0]); }\n");
+  scene::UserShaderSpec s;
+  s.vertex_source = compose(vert);
+  s.fragment_source = compose(frag);
+  s.position_attribute = "p";
+  s.where = "suite.toml:1:1";
+  const auto number = [](double x) {
+    scene::UniformValue v;
+    v.numbers = {x};
+    return v;
+  };
+  scene::UniformValue vp, flag, m;
+  vp.kind = scene::UniformValue::Kind::builtin;
+  vp.builtin = scene::BuiltinQuantity::viewport_size;
+  flag.kind = scene::UniformValue::Kind::boolean;
+  flag.boolean = true;
+  m.kind = scene::UniformValue::Kind::matrix;
+  m.numbers = {1, 0, 0, 0.5, 1, 0, 0, 0, 1};  // columns: m[1][0] = 0.5
+  s.uniforms = {{"w[0]", number(0.1), "suite.toml:2:1"}, {"w[1]", number(0.2), "suite.toml:3:1"},
+                {"vp", vp, "suite.toml:5:1"}, {"flag", flag, "suite.toml:6:1"}, {"m", m, "suite.toml:7:1"}};
+  const UserProgram p(s);
+  // w[2] is not bound yet: an error naming the element.
+  const std::string e = error_of([&] { (void)p.check_bindings(s, gooch_params); });
+  EXPECT_NE(e.find("uniform 'w[2]' (float) is active but not bound"), std::string::npos) << e;
+  EXPECT_NE(e.find("float w[0] (array of 3)"), std::string::npos) << e;
+  s.uniforms.push_back({"w[2]", number(0.3), "suite.toml:4:1"});
+  EXPECT_TRUE(p.check_bindings(s, gooch_params).empty());
+  models::Mesh quad;
+  quad.name = "quad";
+  quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  quad.normals.assign(4, glm::vec3(0, 0, 1));
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  const GpuMesh mesh(quad);
+  RenderTarget t({8, 8, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 1});
+  t.bind_for_drawing();
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  UserFrame frame;
+  frame.width = 8;
+  frame.height = 8;
+  p.draw(s, gooch_params, mesh, frame);
+  const Image8 img = t.read_8bit();
+  EXPECT_EQ(img.at(4, 4, 0), 153);  // 0.6
+  EXPECT_EQ(img.at(4, 4, 1), 20);   // 8 / 100
+  EXPECT_EQ(img.at(4, 4, 2), 255);  // true
+  EXPECT_EQ(img.at(4, 4, 3), 128);  // 0.5
+}
+
 TEST(UserProgramBuiltins, LightPositionLiesFarAlongTheDirection) {
   UserFrame f;
   f.scene_center = {1, 2, 3};
