@@ -1,11 +1,11 @@
 #include "harness/render/shader_source.h"
 
 #include <cstdlib>
-#include <regex>
 #include <set>
 #include <sstream>
 
 #include "harness/core/error.h"
+#include "harness/scene/user_shader.h"
 
 namespace gooch::render {
 
@@ -28,35 +28,15 @@ std::string_view shader_file_path(int number) {
 }
 
 std::string name_shader_files(std::string_view log) {
-  // Mesa "7:70012(3): error", NVIDIA "7(70012) : error", AMD and others
-  // "ERROR: 7:70012: ...": a source-string number, then the line, which holds
-  // the file too (kShaderLineBlock).
-  static const std::regex reference(R"(^(\s*(?:ERROR: |WARNING: )?)(\d+)([:(])(\d+))");
-  std::string out;
-  std::size_t begin = 0;
-  while (begin <= log.size()) {
-    std::size_t end = log.find('\n', begin);
-    if (end == std::string_view::npos) end = log.size();
-    const std::string line(log.substr(begin, end - begin));
-    std::smatch m;
-    std::string_view path;
-    long number = 0;
-    if (std::regex_search(line, m, reference)) {
-      number = std::atol(m[4].str().c_str());
-      // The line's block names the file even where a driver drops the
-      // source number (Mesa 22.3 reports 0 for errors past parsing).
-      path = shader_file_path(int(number / kShaderLineBlock));
-      if (path.empty()) path = shader_file_path(std::atoi(m[2].str().c_str()));
-    }
-    if (!path.empty()) {
-      out += m[1].str() + std::string(path) + m[3].str() + std::to_string(number % kShaderLineBlock) + m.suffix().str();
-    } else {
-      out += line;
-    }
-    if (end < log.size()) out += '\n';
-    begin = end + 1;
-  }
-  return out;
+  // One reader of driver logs for gooch's shaders and users' alike
+  // (harness/scene/user_shader.h): the embedded table's paths are the
+  // source strings, numbered from 1 in the same blocks of lines.
+  static const std::vector<std::string> files = [] {
+    std::vector<std::string> paths;
+    for (const EmbeddedShader& s : embedded_shader_table()) paths.emplace_back(s.path);
+    return paths;
+  }();
+  return scene::name_user_lines(log, files);
 }
 
 namespace {

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "harness/core/embedded_file.h"
+#include "harness/scene/user_shader.h"
 
 namespace gooch::render {
 
@@ -33,7 +34,9 @@ std::span<const EmbeddedShader> embedded_shader_table();  // generated (cmake/Go
 // The text of an embedded file; throws gooch::Error(ExitCode::internal) if absent.
 std::string_view embedded_shader(std::string_view path);
 
-inline constexpr long kShaderLineBlock = 10000;
+// The same numbering as users' composed shaders (harness/scene/user_shader.h),
+// so that one function reads both back from a driver's log.
+inline constexpr long kShaderLineBlock = scene::kUserLineBlock;
 
 // The source-string number of an embedded file in composed text (1-based);
 // throws gooch::Error(ExitCode::internal) if it is not embedded.
