@@ -47,6 +47,7 @@ Run add_bench_command(CLI::App& app) {
     options.console = stdout;
     auto ctx = gl::create_context(o->context);
     runner::GlCaseRenderer renderer(*ctx);
+    renderer.set_mesh_cache(mesh_cache_folder(s, "bench"));
     std::printf("bench: %s on %s, %d timed runs a configuration\n", s.name.c_str(), ctx->info().gl_renderer.c_str(),
                 options.repeat);
     const std::vector<bench::BenchRow> rows = bench::run_bench(s, renderer, options);

@@ -121,6 +121,16 @@ std::filesystem::path truth_cache_folder(const suite::Suite& s, const char* comm
   return folder;
 }
 
+std::filesystem::path mesh_cache_folder(const suite::Suite& s, const char* command) {
+  const std::filesystem::path folder = std::filesystem::path("out") / "mesh-cache";
+  try {
+    refuse_output_inside_suite(folder, s.dir, command, "the mesh cache");
+  } catch (const Error&) {
+    return {};  // run from inside the suite (bless there is fine): no cache rather than a refusal
+  }
+  return folder;
+}
+
 std::string exit_code_help() {
   std::string s = "Exit codes:\n";
   for (int c = 0; c <= int(ExitCode::internal); ++c) {

@@ -32,6 +32,9 @@ std::filesystem::path output_folder(const suite::Suite& s, const std::string& ou
 // The ground truth's cache, out/truth-cache in the working folder; refused
 // like an output folder when that lies inside the suite's folder.
 std::filesystem::path truth_cache_folder(const suite::Suite& s, const char* command);
+// out/mesh-cache: imported meshes and their edges across runs
+// (runner/mesh_cache.h); empty (no cache) where it would lie inside the suite.
+std::filesystem::path mesh_cache_folder(const suite::Suite& s, const char* command);
 
 Run add_info_command(CLI::App& app);
 Run add_sample_command(CLI::App& app);

@@ -46,6 +46,7 @@ Run add_figures_command(CLI::App& app) {
     preload_image_backend();  // OpenImageIO loads on a worker while the context comes up
     auto ctx = gl::create_context(o->context);
     runner::GlCaseRenderer renderer(*ctx);
+    renderer.set_mesh_cache(mesh_cache_folder(s, "figures"));
     std::map<std::string, ImageF> images;
     for (const suite::FigureSpec& f : s.figures) {
       for (const auto& row : f.rows) {

@@ -127,6 +127,7 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
   // image at all.
   if (!run.incremental && needs_image_backend(s, o.against == "truth")) preload_image_backend();
   runner::GlCaseRenderer renderer(*ctx);
+  renderer.set_mesh_cache(mesh_cache_folder(s, what));
   runner::ReferenceSource references = runner::stored_references();
   if (o.against == "truth") {
     run.against_truth = true;
@@ -242,6 +243,8 @@ Run add_truth_command(CLI::App& app) {
     truth.spp = o->spp;
     truth.analytic_sphere = o->analytic_sphere;
     truth.cache_dir = truth_cache_folder(s, "truth");
+    const fs::path mesh_cache_dir = mesh_cache_folder(s, "truth");
+    const runner::MeshCache mesh_cache(mesh_cache_dir);
     report::RunResults results;
     for (std::size_t index = 0; index < cases.size(); ++index) {
       const suite::CaseSpec* c = cases[index];
@@ -250,13 +253,15 @@ Run add_truth_command(CLI::App& app) {
       result.suite = s.name;
       result.name = c->name;
       results.cases.push_back(result);
-      const models::Mesh mesh = runner::load_case_mesh(c->model);
+      std::string mesh_key;
+      const runner::MeshCache* cache = mesh_cache_dir.empty() ? nullptr : &mesh_cache;
+      const models::Mesh mesh = runner::load_case_mesh(c->model, cache, &mesh_key);
       for (const std::string& w : mesh.warnings) std::printf("%s: warning: %s\n", c->name.c_str(), w.c_str());
       std::optional<models::EdgeClassification> edges;
       if (runner::plan_case(*c).lines()) {
         models::EdgeOptions eo;
         eo.crease_angle_degrees = c->edges.crease_angle_degrees;
-        edges = models::classify_edges(mesh, eo);
+        edges = runner::case_edges(mesh, eo, cache, mesh_key);
       }
       const ImageF image = [&] {
         const profile::Scope timed(profile::Stage::truth);

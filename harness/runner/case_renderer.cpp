@@ -93,15 +93,50 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
   return p;
 }
 
-models::Mesh load_case_mesh(const suite::ModelSpec& model) {
+models::Mesh load_case_mesh(const suite::ModelSpec& model, const MeshCache* cache, std::string* cache_key) {
+  if (cache_key) cache_key->clear();
   if (!model.file.empty()) {
-    const profile::Scope timed(profile::Stage::mesh_import);
     models::ImportOptions options;
     options.fix_winding = model.fix_winding;
-    return models::import_mesh(model.file, options);
+    std::string key;
+    if (cache) {
+      {
+        const profile::Scope timed(profile::Stage::mesh_cache);
+        key = MeshCache::mesh_key(model.file, options);
+      }
+      if (!key.empty()) {
+        std::string why;
+        if (std::optional<models::Mesh> m = cache->load_mesh(key, &why)) {
+          if (cache_key) *cache_key = key;
+          return std::move(*m);
+        }
+        if (!why.empty()) std::fprintf(stderr, "warning: mesh cache: %s; rebuilt\n", why.c_str());
+      }
+    }
+    models::Mesh mesh = [&] {
+      const profile::Scope timed(profile::Stage::mesh_import);
+      return models::import_mesh(model.file, options);
+    }();
+    if (!key.empty()) {
+      cache->store_mesh(key, mesh);
+      if (cache_key) *cache_key = key;
+    }
+    return mesh;
   }
   const profile::Scope timed(profile::Stage::mesh_generate);
   return models::make_procedural(model.procedural, suite::procedural_params(model));
+}
+
+models::EdgeClassification case_edges(const models::Mesh& mesh, const models::EdgeOptions& options,
+                                      const MeshCache* cache, const std::string& mesh_key) {
+  if (!cache || mesh_key.empty()) return models::classify_edges(mesh, options);
+  const std::string key = MeshCache::edges_key(mesh_key, options);
+  std::string why;
+  if (std::optional<models::EdgeClassification> e = cache->load_edges(key, &why)) return std::move(*e);
+  if (!why.empty()) std::fprintf(stderr, "warning: mesh cache: %s; rebuilt\n", why.c_str());
+  models::EdgeClassification e = models::classify_edges(mesh, options);
+  cache->store_edges(key, e);
+  return e;
 }
 
 CaseView case_view(const suite::CaseSpec& spec, const models::Mesh& mesh) {
@@ -152,7 +187,7 @@ GlCaseRenderer::ModelEntry& GlCaseRenderer::model_entry(const suite::ModelSpec& 
   auto it = models_.find(key);
   if (it == models_.end()) {
     ModelEntry e;
-    e.mesh = load_case_mesh(model);
+    e.mesh = load_case_mesh(model, mesh_cache_ ? &*mesh_cache_ : nullptr, &e.cache_key);
     const profile::Scope timed(profile::Stage::mesh_checks);
     e.normals_can_vanish = models::interpolated_normals_can_vanish(e.mesh);
     ++counts_.meshes_loaded;
@@ -193,7 +228,8 @@ const models::EdgeClassification& GlCaseRenderer::edges(const suite::ModelSpec& 
   if (it == e.edges.end()) {
     models::EdgeOptions o;
     o.crease_angle_degrees = crease_angle_degrees;
-    it = e.edges.emplace(crease_angle_degrees, models::classify_edges(e.mesh, o)).first;
+    it = e.edges.emplace(crease_angle_degrees, case_edges(e.mesh, o, mesh_cache_ ? &*mesh_cache_ : nullptr, e.cache_key))
+             .first;
     ++counts_.edge_classifications;
   }
   return it->second;

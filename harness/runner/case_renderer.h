@@ -6,6 +6,7 @@
 
 #include <map>
 #include <mutex>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "harness/render/program.h"
 #include "harness/render/render_target.h"
 #include "harness/render/user_program.h"
+#include "harness/runner/mesh_cache.h"
 #include "harness/suite/case_spec.h"
 #include "models/edge_extraction.h"
 #include "models/mesh.h"
@@ -65,8 +67,16 @@ struct CaseView {
 };
 CaseView case_view(const suite::CaseSpec& spec, const models::Mesh& mesh);
 
-// Loads or generates the case's mesh (procedural or file).
-models::Mesh load_case_mesh(const suite::ModelSpec& model);
+// Loads or generates the case's mesh (procedural or file). With `cache`, an
+// imported mesh is read from it when it holds this file's bytes under these
+// options, and stored in it after an import; `cache_key` (when given)
+// receives the key ("" for procedural meshes).
+models::Mesh load_case_mesh(const suite::ModelSpec& model, const MeshCache* cache = nullptr,
+                            std::string* cache_key = nullptr);
+
+// The edge classification of a mesh, through `cache` where `mesh_key` is set.
+models::EdgeClassification case_edges(const models::Mesh& mesh, const models::EdgeOptions& options,
+                                      const MeshCache* cache, const std::string& mesh_key);
 
 // The line segments of the case's edge classes for its view (object space).
 models::EdgeSegments case_lines(const suite::CaseSpec& spec, const models::EdgeClassification& edges,
@@ -113,12 +123,22 @@ class GlCaseRenderer {
     int line_passes_drawn = 0;         // line passes that issued a draw (segments of some class and width)
     int backface_passes_drawn = 0;     // back-face silhouette passes that issued a draw
   };
+  // Imported meshes and their edges kept across runs (mesh_cache.h); none by default.
+  // An empty folder: no cache.
+  void set_mesh_cache(std::filesystem::path folder) {
+    if (folder.empty()) {
+      mesh_cache_.reset();
+    } else {
+      mesh_cache_.emplace(std::move(folder));
+    }
+  }
   const Counts& counts() const { return counts_; }
   gl::Context& context() { return context_; }
 
  private:
   struct ModelEntry {
     models::Mesh mesh;
+    std::string cache_key;  // MeshCache::mesh_key of an imported mesh when a cache is set
     bool normals_can_vanish = true;  // models::interpolated_normals_can_vanish, once
     std::unique_ptr<render::GpuMesh> gpu;
     std::map<double, models::EdgeClassification> edges;
@@ -137,6 +157,7 @@ class GlCaseRenderer {
   std::unique_ptr<render::LinePass> lines_;
   std::unique_ptr<render::BackfaceSilhouettePass> backfaces_;
   Counts counts_;
+  std::optional<MeshCache> mesh_cache_;
   // Guards models_ and the edge caches: the ground truth of a case reads
   // them from the worker thread while the next case renders.
   std::mutex models_mutex_;

@@ -1,0 +1,361 @@
+#include "harness/runner/mesh_cache.h"
+
+#include <xxhash.h>
+
+#include <cmath>
+#include <cstring>
+#include <system_error>
+
+#include "harness/core/error.h"
+#include "harness/core/files.h"
+#include "harness/core/profile.h"
+#include "harness/runner/case_hash.h"
+
+namespace gooch::runner {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kMagic[8] = {'G', 'O', 'O', 'C', 'H', 'M', 'C', '\0'};
+constexpr std::uint32_t kKindMesh = 1, kKindEdges = 2;
+constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8;  // magic, format, kind, payload size; the XXH3 follows the payload
+// A cache file is at most this big (a mesh at the caps of models/mesh.h).
+constexpr std::uint64_t kMaxCacheFileBytes = std::uint64_t(4) << 30;
+
+// Appends plain values and arrays of them, little-endian as the host is
+// (the files never leave the machine that wrote them; a file from another
+// byte order fails its checks and is rebuilt).
+class Writer {
+ public:
+  template <typename T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    out_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  template <typename T>
+  void put_array(const std::vector<T>& v) {
+    put(std::uint64_t(v.size()));
+    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void put_string(const std::string& s) {
+    put(std::uint64_t(s.size()));
+    out_ += s;
+  }
+  std::string finish(std::uint32_t kind) {
+    std::string file(kMagic, sizeof kMagic);
+    const auto append = [&](const auto& v) { file.append(reinterpret_cast<const char*>(&v), sizeof v); };
+    append(kMeshCacheFormat);
+    append(kind);
+    append(std::uint64_t(out_.size()));
+    file += out_;
+    append(std::uint64_t(XXH3_64bits(out_.data(), out_.size())));
+    return file;
+  }
+
+ private:
+  std::string out_;
+};
+
+// Reads what Writer wrote; every read checked against the bytes left.
+class Reader {
+ public:
+  Reader(const std::string& bytes, std::size_t begin, std::size_t end) : p_(bytes.data() + begin), end_(bytes.data() + end) {}
+  template <typename T>
+  bool get(T& v) {
+    if (std::size_t(end_ - p_) < sizeof v) return false;
+    std::memcpy(&v, p_, sizeof v);
+    p_ += sizeof v;
+    return true;
+  }
+  template <typename T>
+  bool get_array(std::vector<T>& v) {
+    std::uint64_t n = 0;
+    if (!get(n) || n > std::size_t(end_ - p_) / sizeof(T)) return false;
+    v.resize(std::size_t(n));
+    std::memcpy(v.data(), p_, std::size_t(n) * sizeof(T));
+    p_ += std::size_t(n) * sizeof(T);
+    return true;
+  }
+  bool get_string(std::string& s) {
+    std::uint64_t n = 0;
+    if (!get(n) || n > std::size_t(end_ - p_)) return false;
+    s.assign(p_, std::size_t(n));
+    p_ += std::size_t(n);
+    return true;
+  }
+  // A run of n records of `size` bytes, in place (nullptr when short).
+  const char* take(std::uint64_t n, std::size_t size) {
+    if (n > std::size_t(end_ - p_) / size) return nullptr;
+    const char* at = p_;
+    p_ += std::size_t(n) * size;
+    return at;
+  }
+  bool done() const { return p_ == end_; }
+
+ private:
+  const char* p_;
+  const char* end_;
+};
+
+// The payload of a file of `kind`, or "" and `why`.
+bool open_payload(const std::string& bytes, std::uint32_t kind, std::size_t& begin, std::size_t& end, std::string& why) {
+  if (bytes.size() < kHeaderBytes + 8 || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+    why = "not a gooch mesh cache file";
+    return false;
+  }
+  std::uint32_t format = 0, k = 0;
+  std::uint64_t size = 0;
+  std::memcpy(&format, bytes.data() + 8, 4);
+  std::memcpy(&k, bytes.data() + 12, 4);
+  std::memcpy(&size, bytes.data() + 16, 8);
+  if (format != kMeshCacheFormat) {
+    why = "format " + std::to_string(format) + ", expected " + std::to_string(kMeshCacheFormat);
+    return false;
+  }
+  if (k != kind) {
+    why = "holds another kind of data";
+    return false;
+  }
+  if (size != bytes.size() - kHeaderBytes - 8) {
+    why = "truncated or overlong: its header declares " + std::to_string(size) + " payload bytes, it holds " +
+          std::to_string(bytes.size() - kHeaderBytes - 8);
+    return false;
+  }
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+  if (XXH3_64bits(bytes.data() + kHeaderBytes, std::size_t(size)) != stored) {
+    why = "checksum mismatch (the bytes changed after they were written)";
+    return false;
+  }
+  begin = kHeaderBytes;
+  end = kHeaderBytes + std::size_t(size);
+  return true;
+}
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// Read once, or "" when absent; a file that cannot be read counts as corrupt.
+std::optional<std::string> read_cache_file(const fs::path& path, std::string* why) {
+  if (!input_exists(path)) return std::nullopt;
+  try {
+    return read_input_file(path, kMaxCacheFileBytes, "mesh cache file");
+  } catch (const Error& e) {
+    if (why) *why = e.what();
+    return std::nullopt;
+  }
+}
+
+void store(const fs::path& folder, const fs::path& path, const std::string& bytes) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) throw Error(ExitCode::output, folder.string() + ": cannot create: " + ec.message());
+  write_file_atomically(path, bytes);
+}
+
+}  // namespace
+
+std::string MeshCache::mesh_key(const fs::path& file, const models::ImportOptions& o) {
+  std::string bytes;
+  try {
+    bytes = read_input_file(file, kMaxMeshFileBytes, "mesh file");
+  } catch (const Error&) {
+    return "";
+  }
+  Xxh3Sink h;
+  const auto feed = [&](const auto& v) { h.bytes(&v, sizeof v); };
+  feed(kMeshCacheFormat);
+  h.bytes(bytes.data(), bytes.size());
+  h.bytes(file.string().data(), file.string().size());  // the mesh's name is its path
+  feed(o.normalize);
+  feed(o.crease_angle_degrees);
+  feed(o.regenerate_normals);
+  feed(o.weld_tolerance);
+  feed(o.fix_winding);
+  feed(o.max_triangles);
+  feed(o.max_vertices);
+  return h.hex();
+}
+
+std::string MeshCache::edges_key(const std::string& mesh_key, const models::EdgeOptions& o) {
+  Xxh3Sink h;
+  const auto feed = [&](const auto& v) { h.bytes(&v, sizeof v); };
+  feed(kMeshCacheFormat);
+  h.bytes(mesh_key.data(), mesh_key.size());
+  feed(o.crease_angle_degrees);
+  feed(o.split_normal_degrees);
+  feed(o.weld_tolerance);
+  return h.hex();
+}
+
+std::string serialize_mesh(const models::Mesh& m) {
+  Writer w;
+  w.put_string(m.name);
+  w.put_array(m.positions);
+  w.put_array(m.normals);
+  w.put_array(m.indices);
+  w.put(m.source_transform);
+  w.put(std::uint64_t(m.warnings.size()));
+  for (const std::string& s : m.warnings) w.put_string(s);
+  return w.finish(kKindMesh);
+}
+
+std::optional<models::Mesh> deserialize_mesh(const std::string& bytes, std::string& why) {
+  std::size_t begin = 0, end = 0;
+  if (!open_payload(bytes, kKindMesh, begin, end, why)) return std::nullopt;
+  Reader r(bytes, begin, end);
+  models::Mesh m;
+  std::uint64_t warnings = 0;
+  if (!r.get_string(m.name) || !r.get_array(m.positions) || !r.get_array(m.normals) || !r.get_array(m.indices) ||
+      !r.get(m.source_transform) || !r.get(warnings) || warnings > end - begin) {
+    why = "its arrays do not fit its bytes";
+    return std::nullopt;
+  }
+  m.warnings.resize(std::size_t(warnings));
+  for (std::string& s : m.warnings) {
+    if (!r.get_string(s)) {
+      why = "its warnings do not fit its bytes";
+      return std::nullopt;
+    }
+  }
+  if (!r.done()) {
+    why = "bytes after its last field";
+    return std::nullopt;
+  }
+  // What every stage relies on, as validate_mesh checks an import.
+  try {
+    models::validate_mesh(m);
+  } catch (const Error& e) {
+    why = std::string("invalid mesh: ") + e.what();
+    return std::nullopt;
+  }
+  return m;
+}
+
+// Edges: positions, faces, and per edge (a, b, faces, face count, flags).
+// Face normals and the three index lists are derived on load, by the same
+// arithmetic classify_edges uses (so they are the same bits): storing them
+// would double the file for nothing.
+std::string serialize_edges(const models::EdgeClassification& e) {
+  Writer w;
+  w.put_array(e.positions);
+  w.put_array(e.faces);
+  std::vector<std::uint32_t> packed;
+  packed.reserve(5 * e.edges.size());
+  std::vector<std::uint8_t> flags;
+  flags.reserve(e.edges.size());
+  for (const models::Edge& x : e.edges) {
+    packed.insert(packed.end(), {x.a, x.b, x.faces[0], x.faces[1], x.face_count});
+    flags.push_back(std::uint8_t((x.dihedral_crease ? 1 : 0) | (x.normals_split ? 2 : 0)));
+  }
+  w.put_array(packed);
+  w.put_array(flags);
+  w.put(std::uint64_t(e.non_manifold_edge_count));
+  w.put(std::uint64_t(e.split_normal_edge_count));
+  return w.finish(kKindEdges);
+}
+
+std::optional<models::EdgeClassification> deserialize_edges(const std::string& bytes, std::string& why) {
+  std::size_t begin = 0, end = 0;
+  if (!open_payload(bytes, kKindEdges, begin, end, why)) return std::nullopt;
+  Reader r(bytes, begin, end);
+  models::EdgeClassification e;
+  std::uint64_t packed_count = 0, flag_count = 0, non_manifold = 0, split = 0;
+  const char* packed = nullptr;
+  const char* flags = nullptr;
+  // The per-edge records are read in place from the file's bytes (no copy).
+  if (!r.get_array(e.positions) || !r.get_array(e.faces) || !r.get(packed_count) ||
+      !(packed = r.take(packed_count, 4)) || !r.get(flag_count) || !(flags = r.take(flag_count, 1)) ||
+      !r.get(non_manifold) || !r.get(split) || !r.done() || packed_count != 5 * flag_count) {
+    why = "its arrays do not fit its bytes";
+    return std::nullopt;
+  }
+  const std::size_t vertices = e.positions.size(), faces = e.faces.size();
+  for (const glm::vec3& p : e.positions) {
+    if (!finite(p)) {
+      why = "a non-finite position";
+      return std::nullopt;
+    }
+  }
+  e.face_normals.reserve(faces);
+  for (const std::array<std::uint32_t, 3>& f : e.faces) {
+    if (f[0] >= vertices || f[1] >= vertices || f[2] >= vertices) {
+      why = "a face index out of range";
+      return std::nullopt;
+    }
+    // classify_edges' own arithmetic (edge_extraction.cpp).
+    const glm::dvec3 pa(e.positions[f[0]]), pb(e.positions[f[1]]), pc(e.positions[f[2]]);
+    const glm::dvec3 cross = glm::cross(pb - pa, pc - pa);
+    const double len = glm::length(cross);
+    if (!(len > 0.0)) {
+      why = "a zero-area face";
+      return std::nullopt;
+    }
+    e.face_normals.push_back(cross / len);
+  }
+  e.edges.resize(std::size_t(flag_count));
+  std::size_t counted_non_manifold = 0, counted_split = 0;
+  for (std::size_t i = 0; i < e.edges.size(); ++i) {
+    models::Edge& x = e.edges[i];
+    std::uint32_t q[5];
+    std::memcpy(q, packed + 20 * i, sizeof q);
+    const auto flag = std::uint8_t(flags[i]);
+    x = {q[0], q[1], {q[2], q[3]}, q[4], (flag & 1) != 0, (flag & 2) != 0};
+    if (x.a >= x.b || x.b >= vertices || x.face_count == 0 || x.faces[0] >= faces ||
+        (x.face_count > 1 && x.faces[1] >= faces) || flag > 3) {
+      why = "edge " + std::to_string(i) + " out of range";
+      return std::nullopt;
+    }
+    const auto index = std::uint32_t(i);
+    // The lists in classify_edges' order (edges in (a, b) order, each list ascending).
+    if (x.face_count == 1) {
+      e.boundary_edges.push_back(index);
+    } else if (x.face_count > 2) {
+      ++counted_non_manifold;
+      e.crease_edges.push_back(index);
+    } else {
+      e.manifold_edges.push_back(index);
+      if (x.dihedral_crease || x.normals_split) e.crease_edges.push_back(index);
+      if (x.normals_split && !x.dihedral_crease) ++counted_split;
+    }
+  }
+  if (counted_non_manifold != non_manifold || counted_split != split) {
+    why = "its counts disagree with its edges";
+    return std::nullopt;
+  }
+  e.non_manifold_edge_count = counted_non_manifold;
+  e.split_normal_edge_count = counted_split;
+  return e;
+}
+
+std::optional<models::Mesh> MeshCache::load_mesh(const std::string& key, std::string* why) const {
+  const profile::Scope timed(profile::Stage::mesh_cache);
+  const std::optional<std::string> bytes = read_cache_file(mesh_path(key), why);
+  if (!bytes) return std::nullopt;
+  std::string reason;
+  std::optional<models::Mesh> m = deserialize_mesh(*bytes, reason);
+  if (!m && why) *why = mesh_path(key).string() + ": " + reason;
+  return m;
+}
+
+std::optional<models::EdgeClassification> MeshCache::load_edges(const std::string& key, std::string* why) const {
+  const profile::Scope timed(profile::Stage::mesh_cache);
+  const std::optional<std::string> bytes = read_cache_file(edges_path(key), why);
+  if (!bytes) return std::nullopt;
+  std::string reason;
+  std::optional<models::EdgeClassification> e = deserialize_edges(*bytes, reason);
+  if (!e && why) *why = edges_path(key).string() + ": " + reason;
+  return e;
+}
+
+void MeshCache::store_mesh(const std::string& key, const models::Mesh& mesh) const {
+  const profile::Scope timed(profile::Stage::mesh_cache);
+  store(folder_, mesh_path(key), serialize_mesh(mesh));
+}
+
+void MeshCache::store_edges(const std::string& key, const models::EdgeClassification& edges) const {
+  const profile::Scope timed(profile::Stage::mesh_cache);
+  store(folder_, edges_path(key), serialize_edges(edges));
+}
+
+}  // namespace gooch::runner

@@ -1,0 +1,65 @@
+#pragma once
+// The work of preparing an imported mesh, kept across runs: the imported,
+// cleaned, welded and normalised Mesh (import_mesh), and its edge
+// classification for each set of edge options (classify_edges). A 5.1M-
+// triangle binary PLY took 8-24 s to import through assimp on this
+// project's loaded 2-core VMs and 0.1-0.2 s to read from the cache; its
+// edges take about as long to read (1-2.4 s) as to compute (0.3-2.1 s)
+// there, both dominated by first touches of fresh memory (README, "Where
+// the time goes").
+//
+// Keys: XXH3 of the mesh file's bytes, the import options, and for edges
+// the edge options, with kMeshCacheFormat (bump it whenever import_mesh,
+// weld_vertices, compute_crease_normals or classify_edges changes what they
+// produce: the key cannot see code). One file a key in the cache folder
+// (out/mesh-cache), written through the atomic writer.
+//
+// A cache file is never trusted: it holds a magic, the format, its kind,
+// the payload's size and the payload's XXH3; every count is checked against
+// the bytes that are there and every index against what it indexes. A file
+// that fails any check is reported (stderr), ignored and rebuilt.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "models/edge_extraction.h"
+#include "models/mesh.h"
+#include "models/mesh_import.h"
+
+namespace gooch::runner {
+
+inline constexpr std::uint32_t kMeshCacheFormat = 1;
+
+class MeshCache {
+ public:
+  explicit MeshCache(std::filesystem::path folder) : folder_(std::move(folder)) {}
+  const std::filesystem::path& folder() const { return folder_; }
+
+  // The key of an import: "" when the file cannot be read (the import then
+  // reports why).
+  static std::string mesh_key(const std::filesystem::path& file, const models::ImportOptions& options);
+  static std::string edges_key(const std::string& mesh_key, const models::EdgeOptions& options);
+
+  std::filesystem::path mesh_path(const std::string& key) const { return folder_ / ("mesh-" + key + ".bin"); }
+  std::filesystem::path edges_path(const std::string& key) const { return folder_ / ("edges-" + key + ".bin"); }
+
+  // nullopt: absent, or corrupt (then `why` says what failed).
+  std::optional<models::Mesh> load_mesh(const std::string& key, std::string* why = nullptr) const;
+  std::optional<models::EdgeClassification> load_edges(const std::string& key, std::string* why = nullptr) const;
+  // Throws gooch::Error(ExitCode::output) when the file cannot be written.
+  void store_mesh(const std::string& key, const models::Mesh& mesh) const;
+  void store_edges(const std::string& key, const models::EdgeClassification& edges) const;
+
+ private:
+  std::filesystem::path folder_;
+};
+
+// The bytes of a cache file and back (the tests corrupt them).
+std::string serialize_mesh(const models::Mesh& mesh);
+std::string serialize_edges(const models::EdgeClassification& edges);
+// nullopt and `why` for anything that fails a check.
+std::optional<models::Mesh> deserialize_mesh(const std::string& bytes, std::string& why);
+std::optional<models::EdgeClassification> deserialize_edges(const std::string& bytes, std::string& why);
+
+}  // namespace gooch::runner
