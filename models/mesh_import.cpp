@@ -176,7 +176,10 @@ std::string ply_body_mismatch(std::string_view bytes) {
       std::string count;
       words >> e.name >> count;
       const auto [p, ec] = std::from_chars(count.data(), count.data() + count.size(), e.count);
-      if (ec != std::errc() || p != count.data() + count.size()) return "";  // malformed: assimp's to report
+      if (ec != std::errc() || p != count.data() + count.size()) {
+        return "the PLY header's line " + std::to_string(header_lines) + " declares element '" + e.name +
+               "' with the count '" + count + "', not a whole number";
+      }
       elements.push_back(e);
     } else if (keyword == "property" && !elements.empty()) {
       PlyProperty prop;
@@ -191,7 +194,13 @@ std::string ply_body_mismatch(std::string_view bytes) {
       } else {
         prop.value_bytes = ply_type_size(type);
       }
-      if (prop.value_bytes == 0 || (prop.list && prop.count_bytes == 0)) return "";
+      // An unknown type: assimp 5.2 then took the element's declared count
+      // for granted and allocated it (48 GB for 4e9 vertices; fuzz_mesh_import).
+      if (prop.value_bytes == 0 || (prop.list && prop.count_bytes == 0)) {
+        return "the PLY header's line " + std::to_string(header_lines) + " '" + line +
+               "' has no known property type (char, uchar, short, ushort, int, uint, float, double, or int8 .. "
+               "float64)";
+      }
       elements.back().properties.push_back(prop);
     }
   }

@@ -226,6 +226,14 @@ TEST_F(MeshImport, PlyHeaderCountsAgainstTheBodyNameTheCounts) {
             "the PLY header declares 4000000000 vertex elements, which need at least 44.7 GiB of binary data, but "
             "the file holds 36 bytes after its header: the file is truncated, or its header's counts are wrong");
   EXPECT_EQ(ply_body_mismatch("not a ply"), "");
+  // Header lines assimp would have trusted: an unknown property type left it
+  // allocating the declared 4e9 vertices, a count that is not a number.
+  EXPECT_EQ(ply_body_mismatch("ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+                              "property y flelement face 1\nend_header\n" + std::string(36, '\0')),
+            "the PLY header's line 5 'property y flelement face 1' has no known property type (char, uchar, short, "
+            "ushort, int, uint, float, double, or int8 .. float64)");
+  EXPECT_EQ(ply_body_mismatch("ply\nformat ascii 1.0\nelement vertex 3x\nproperty float x\nend_header\n0\n1\n2\n"),
+            "the PLY header's line 3 declares element 'vertex' with the count '3x', not a whole number");
   // A header that never ends (assimp read past its buffer on a binary one).
   EXPECT_EQ(ply_body_mismatch("ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + std::string(36, '\0')),
             "the PLY header has no end_header line (a file cut inside its header, or not a PLY)");
