@@ -151,26 +151,56 @@ class Tokens {
 
 }  // namespace
 
-std::string ply_body_mismatch(std::string_view bytes) {
+std::string ply_body_mismatch(std::string_view bytes) { return ply_body_mismatch(bytes, nullptr); }
+
+std::string ply_body_mismatch(std::string_view bytes, std::string* canonical) {
   if (bytes.substr(0, 3) != "ply") return "";
-  const std::size_t end = bytes.find("end_header");
-  // Debian's assimp 5.2 reads past the buffer (SIGSEGV) on a binary PLY
-  // whose header never ends (found by fuzz_mesh_import): refused here.
-  if (end == std::string_view::npos) {
+  // end_header at the start of a line. Debian's assimp 5.2 reads past the
+  // buffer (SIGSEGV) on a binary PLY whose header never ends (found by
+  // fuzz_mesh_import): refused here.
+  const std::size_t newline_end = bytes.find("\nend_header");
+  if (newline_end == std::string_view::npos) {
     return "the PLY header has no end_header line (a file cut inside its header, or not a PLY)";
   }
+  const std::size_t end = newline_end + 1;
   std::size_t body = bytes.find('\n', end);
   body = body == std::string_view::npos ? bytes.size() : body + 1;
   std::istringstream header{std::string(bytes.substr(0, end))};
   std::string format;
   std::vector<PlyElement> elements;
+  // The header as assimp will get it: only the lines checked here, one
+  // space between words, comments dropped. assimp 5.2's own header parser
+  // finds keywords inside other lines (a comment holding "element vertex
+  // 3999999999" made it read past the buffer: fuzz_mesh_import), so it must
+  // see nothing this parser did not.
+  std::string clean;
   std::size_t header_lines = 1;
   for (std::string line; std::getline(header, line); ++header_lines) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::string normalized;
+    {
+      std::istringstream all(line);
+      for (std::string word; all >> word;) normalized += (normalized.empty() ? "" : " ") + word;
+    }
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
+    const auto not_header = [&] {
+      return "the PLY header's line " + std::to_string(header_lines) + " '" + line.substr(0, 60) +
+             "' is not a PLY header line (ply, format, comment, obj_info, element, property, end_header)";
+    };
+    if (header_lines == 1) {
+      if (normalized != "ply") return not_header();
+      clean += "ply\n";
+      continue;
+    }
+    if (keyword.empty() || keyword == "comment" || keyword == "obj_info") continue;
+    if (line.find('\0') != std::string::npos) return not_header();
     if (keyword == "format") {
-      words >> format;
+      std::string version;
+      words >> format >> version;
+      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian") return not_header();
+      clean += normalized + "\n";
     } else if (keyword == "element") {
       PlyElement e;
       std::string count;
@@ -181,6 +211,7 @@ std::string ply_body_mismatch(std::string_view bytes) {
                "' with the count '" + count + "', not a whole number";
       }
       elements.push_back(e);
+      clean += normalized + "\n";
     } else if (keyword == "property" && !elements.empty()) {
       PlyProperty prop;
       std::string type;
@@ -202,7 +233,14 @@ std::string ply_body_mismatch(std::string_view bytes) {
                "float64)";
       }
       elements.back().properties.push_back(prop);
+      clean += normalized + "\n";
+    } else {
+      return not_header();
     }
+  }
+  // Left empty when the header is already as checked (no copy of a large body).
+  if (canonical && bytes.substr(0, body) != clean + "end_header\n") {
+    *canonical = clean + "end_header\n" + std::string(bytes.substr(body));
   }
   if (elements.empty()) return "";
   const std::string declared = "the PLY header declares " + element_counts(elements);
@@ -271,7 +309,12 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
   const std::string extension = file.extension().string();
   if (extension == ".ply" || extension == ".PLY") {
     // The counts of the header against the body, before assimp trusts them.
-    if (const std::string why = ply_body_mismatch(*bytes); !why.empty()) throw Error(ExitCode::input, name + ": " + why);
+    std::string canonical;
+    if (const std::string why = ply_body_mismatch(*bytes, &canonical); !why.empty()) {
+      throw Error(ExitCode::input, name + ": " + why);
+    }
+    // assimp reads the header as checked here, and nothing else of it.
+    if (!canonical.empty()) bytes = std::make_shared<const std::string>(std::move(canonical));
   }
   Assimp::Importer importer;
   auto* io = new CheckedIOSystem(name, bytes);

@@ -61,5 +61,11 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
 // would allocate whatever a header claims, and crashed on a binary header
 // that never ends.
 std::string ply_body_mismatch(std::string_view bytes);
+// The same; when the header holds only PLY header lines (anything else is
+// refused naming the line), `canonical` receives the file with its header
+// rewritten as checked (one space between words, comments dropped): what the
+// importer is given, so that assimp's looser header parser sees nothing this
+// one did not (it found "element" inside a comment and read past its buffer).
+std::string ply_body_mismatch(std::string_view bytes, std::string* canonical);
 
 }  // namespace gooch::models

@@ -234,6 +234,26 @@ TEST_F(MeshImport, PlyHeaderCountsAgainstTheBodyNameTheCounts) {
             "ushort, int, uint, float, double, or int8 .. float64)");
   EXPECT_EQ(ply_body_mismatch("ply\nformat ascii 1.0\nelement vertex 3x\nproperty float x\nend_header\n0\n1\n2\n"),
             "the PLY header's line 3 declares element 'vertex' with the count '3x', not a whole number");
+  // Only PLY header lines, and assimp is given the header as checked: it
+  // found "element vertex 3999999999" inside a comment and read past its
+  // buffer (fuzz_mesh_import).
+  const std::string tricky = "ply\r\nformat  ascii 1.0\ncomment declarelement vertex 3999999999\nobj_info x\n"
+                             "element vertex 3\nproperty float x\nproperty   float y\nproperty float z\n"
+                             "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                             "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string as_checked = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                 "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  std::string canonical;
+  EXPECT_EQ(ply_body_mismatch(tricky, &canonical), "");
+  EXPECT_EQ(canonical, as_checked);
+  EXPECT_EQ(import_mesh(write("tricky.ply", tricky)).triangle_count(), 1u);
+  canonical.clear();
+  EXPECT_EQ(ply_body_mismatch(as_checked, &canonical), "");
+  EXPECT_TRUE(canonical.empty()) << "a header already as checked is not copied";
+  EXPECT_EQ(ply_body_mismatch("ply\nformat ascii 1.0\nelemen vertex 3\nend_header\n"),
+            "the PLY header's line 3 'elemen vertex 3' is not a PLY header line (ply, format, comment, obj_info, "
+            "element, property, end_header)");
   // A header that never ends (assimp read past its buffer on a binary one).
   EXPECT_EQ(ply_body_mismatch("ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + std::string(36, '\0')),
             "the PLY header has no end_header line (a file cut inside its header, or not a PLY)");
