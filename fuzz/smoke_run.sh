@@ -8,12 +8,22 @@ log=$(mktemp)
 "$@" >"$log" 2>&1
 status=$?
 cat "$log"
-crashes=$(grep -o 'oom/timeout/crash: [0-9]*/[0-9]*/[0-9]*' "$log" | tail -1 | cut -d/ -f4)
-if grep -qE 'ERROR: (AddressSanitizer|UndefinedBehaviorSanitizer)|runtime error:|deadly signal|terminate called' "$log" ||
+crashes=$(grep -o 'oom/timeout/crash: [0-9]*/[0-9]*/[0-9]*' "$log" | tail -1 | cut -d/ -f5)
+# AddressSanitizer's own out-of-memory reports (a decoder asking for more than
+# the machine can map: assimp allocated 48 GB for a PLY declaring billions of
+# vertices) are the same resource limit as libFuzzer's OOMs: in fork mode they
+# end the run as a crash, so they are told apart here and tolerated like those.
+# Any other sanitizer report still fails.
+asan_oom='ERROR: AddressSanitizer: (allocator is out of memory|requested allocation size|out of memory)'
+if grep -E 'ERROR: (AddressSanitizer|UndefinedBehaviorSanitizer)|runtime error:|deadly signal|terminate called' "$log" |
+     grep -qvE "$asan_oom" ||
    [ "${crashes:-0}" -gt 0 ]; then
   rm -f "$log"
   echo "fuzz smoke: crash found (exit $status)"
   exit 1
+fi
+if grep -qE "$asan_oom" "$log"; then
+  echo "fuzz smoke: an input exhausted AddressSanitizer's allocator (tolerated as an OOM; it ended the run early)"
 fi
 rm -f "$log"
 echo "fuzz smoke: no crash (libFuzzer exit $status; OOMs and timeouts are tolerated)"
