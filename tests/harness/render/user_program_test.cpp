@@ -52,6 +52,16 @@ class GlUserProgram : public testing::GlTest {
     o.display_root = p.parent_path();
     return scene::compose_user_shader(p, o);
   }
+  // A spec of the two files with the position fed to `position`, as a suite's
+  // [case.shader] at suite.toml:1:1 would give it.
+  scene::UserShaderSpec spec_of(const fs::path& vert, const fs::path& frag, const char* position) {
+    scene::UserShaderSpec s;
+    s.vertex_source = compose(vert);
+    s.fragment_source = compose(frag);
+    s.position_attribute = position;
+    s.where = "suite.toml:1:1";
+    return s;
+  }
   // The world-space engine shader (references/user-shaders/shaders/world).
   scene::UserShaderSpec world_spec() {
     scene::UserShaderSpec s;
@@ -198,11 +208,7 @@ TEST_F(GlUserProgram, UniformBlocksAndSamplersAreRefusedByName) {
                               "#version 330 core\nlayout(std140) uniform Material { vec4 tint; };\n"
                               "uniform sampler2D ramp;\nout vec4 c;\n"
                               "void main() { c = tint + texture(ramp, vec2(0.5)); }\n");
-  scene::UserShaderSpec s;
-  s.vertex_source = compose(vert);
-  s.fragment_source = compose(frag);
-  s.position_attribute = "p";
-  s.where = "suite.toml:1:1";
+  scene::UserShaderSpec s = spec_of(vert, frag, "p");
   const UserProgram p(s);
   const std::string e = error_of([&] { (void)p.check_bindings(s, gooch_params); });
   EXPECT_NE(e.find("uniform block 'Material' is not supported"), std::string::npos) << e;
@@ -213,11 +219,7 @@ TEST_F(GlUserProgram, AttributesTheMeshCannotFeedAreErrors) {
                               "#version 330 core\nin vec3 p;\nin vec2 uv;\nout vec2 t;\n"
                               "void main() { t = uv; gl_Position = vec4(p, 1.0); }\n");
   const fs::path frag = write("t.frag", "#version 330 core\nin vec2 t;\nout vec4 c;\nvoid main() { c = vec4(t, 0, 1); }\n");
-  scene::UserShaderSpec s;
-  s.vertex_source = compose(vert);
-  s.fragment_source = compose(frag);
-  s.position_attribute = "p";
-  s.where = "suite.toml:1:1";
+  scene::UserShaderSpec s = spec_of(vert, frag, "p");
   const std::string e = error_of([&] { UserProgram p(s); });
   EXPECT_NE(e.find("attribute 'uv' (vec2) is active, but the mesh feeds only positions"), std::string::npos) << e;
 }
@@ -233,13 +235,9 @@ TEST_F(GlUserProgram, LocationsTheUserFixedReachTheMeshAndTheTarget) {
                               "#version 330 core\nin vec3 n;\nlayout(location = 0) out vec4 other;\n"
                               "layout(location = 1) out vec4 colour;\n"
                               "void main() { other = vec4(1, 0, 0, 1); colour = vec4(abs(n.z), 0.25, 0.75, 1); }\n");
-  scene::UserShaderSpec s;
-  s.vertex_source = compose(vert);
-  s.fragment_source = compose(frag);
-  s.position_attribute = "pos";
+  scene::UserShaderSpec s = spec_of(vert, frag, "pos");
   s.normal_attribute = "nrm";
   s.output = "colour";
-  s.where = "suite.toml:1:1";
   const UserProgram p(s);
   EXPECT_TRUE(p.check_bindings(s, gooch_params).empty());
   models::Mesh quad;
@@ -269,11 +267,7 @@ TEST_F(GlUserProgram, ArrayElementsIntegerVectorsBooleansAndMatricesAreSet) {
                               "#version 330 core\nuniform float w[3];\nuniform ivec2 vp;\nuniform bool flag;\n"
                               "uniform mat3 m;\nout vec4 c;\n"
                               "void main() { c = vec4(w[0] + w[1] + w[2], float(vp.x) / 100.0, flag ? 1.0 : 0.0, m[1][0]); }\n");
-  scene::UserShaderSpec s;
-  s.vertex_source = compose(vert);
-  s.fragment_source = compose(frag);
-  s.position_attribute = "p";
-  s.where = "suite.toml:1:1";
+  scene::UserShaderSpec s = spec_of(vert, frag, "p");
   const auto number = [](double x) {
     scene::UniformValue v;
     v.numbers = {x};
