@@ -4,6 +4,7 @@
 
 #include "harness/cli/commands.h"
 #include "harness/gl/context.h"
+#include "harness/runner/renderer_key.h"
 
 namespace gooch::cli {
 
@@ -12,6 +13,11 @@ namespace {
 const char* const kUsedExtensions[] = {"GL_KHR_debug", "GL_ARB_clip_control", "GL_ARB_geometry_shader4",
                                        "GL_ARB_texture_float", "GL_ARB_color_buffer_float",
                                        "GL_ARB_framebuffer_object"};
+nlohmann::json fields_json(const runner::RendererKey& key) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, value] : key.fields) j[name] = value;
+  return j;
+}
 }  // namespace
 
 Run add_info_command(CLI::App& app) {
@@ -22,6 +28,7 @@ Run add_info_command(CLI::App& app) {
   return [options, json]() {
     auto ctx = gl::create_context(*options);
     const gl::ContextInfo& i = ctx->info();
+    const runner::RendererKey key = runner::renderer_key(i);
     nlohmann::json used = nlohmann::json::object();
     for (const char* e : kUsedExtensions) used[e] = i.has_extension(e);
     // Core since 3.2 (geometry shaders) and 4.5 (clip control): present by version too.
@@ -42,7 +49,8 @@ Run add_info_command(CLI::App& app) {
                             {"max_texture_size", i.max_texture_size},
                             {"max_renderbuffer_size", i.max_renderbuffer_size},
                             {"extension_count", i.gl_extensions.size()}}},
-                          {"extensions_used", used}};
+                          {"extensions_used", used},
+                          {"renderer_key", {{"key", key.text()}, {"fields", fields_json(key)}}}};
       std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
     } else {
       std::printf("backend         %s\n", i.backend.c_str());
@@ -58,6 +66,7 @@ Run add_info_command(CLI::App& app) {
       std::printf("GL version      %s\nGL renderer     %s\nGL vendor       %s\nGLSL            %s\n",
                   i.gl_version.c_str(), i.gl_renderer.c_str(), i.gl_vendor.c_str(), i.glsl_version.c_str());
       std::printf("GL_MAX_SAMPLES  %d\nmax texture     %d\n", i.max_samples, i.max_texture_size);
+      std::printf("renderer key    %s\n", key.text().c_str());
       for (auto& [name, present] : used.items()) {
         std::printf("%-24s %s\n", name.c_str(), present.get<bool>() ? "yes" : "no");
       }

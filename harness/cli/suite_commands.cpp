@@ -210,7 +210,17 @@ Run add_bless_command(CLI::App& app) {
   auto o = std::make_shared<SuiteOptions>();
   add_suite_options(app, *o);
   app.add_flag("--all", o->run.bless_all, "rewrite every selected reference, not only new and failing ones");
-  return [o]() { return run_mode(*o, runner::Mode::bless, "bless"); };
+  auto for_renderer = std::make_shared<std::string>();
+  CLI::Option* keyed =
+      app.add_option("--for-renderer", *for_renderer,
+                     "write baselines kept for this renderer's key (gooch info), <case>@<key>.png beside the default "
+                     "reference, only where the render fails against the baseline check would pick; KEY: the key's "
+                     "first fields instead (e.g. llvmpipe-128); the default and other keys' files are never written")
+          ->expected(0, 1);
+  return [o, keyed, for_renderer]() {
+    if (keyed->count() > 0) o->run.bless_for_renderer = *for_renderer;
+    return run_mode(*o, runner::Mode::bless, "bless");
+  };
 }
 
 Run add_truth_command(CLI::App& app) {

@@ -115,6 +115,11 @@ fs::path output_file(const fs::path& folder, std::string_view name, std::string_
   return folder / (file_stem(name) + std::string(suffix));
 }
 
+fs::path keyed_reference(const fs::path& reference, std::string_view key) {
+  return reference.parent_path() /
+         (reference.stem().string() + "@" + file_stem(key) + reference.extension().string());
+}
+
 bool resolves_inside(const fs::path& path, const fs::path& folder) {
   const fs::path rel = resolved(path).lexically_relative(resolved(folder));
   return !rel.empty() && *rel.begin() != "..";

@@ -63,6 +63,14 @@ std::string path_problem(std::string_view path);
 // ".reference.png", ...).
 std::filesystem::path output_file(const std::filesystem::path& folder, std::string_view name, std::string_view suffix);
 
+// A baseline kept for one renderer key (harness/runner/renderer_key.h):
+// "<stem>@<file_stem(key)><extension>" beside `reference`
+// ("sphere.png", "llvmpipe-128" -> "sphere@llvmpipe-128.png"). Injective
+// over (reference, key): file_stem never writes '@' (it escapes it), so the
+// first '@' of a default reference made by output_file ends its stem, and
+// the suite reader refuses an explicit `reference` whose file name holds one.
+std::filesystem::path keyed_reference(const std::filesystem::path& reference, std::string_view key);
+
 // Whether `path` is `folder` or lies inside it once both are resolved:
 // absolute, symbolic links followed as far as the path exists
 // (std::filesystem::weakly_canonical). Throws gooch::Error(ExitCode::input)

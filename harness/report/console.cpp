@@ -51,6 +51,8 @@ std::string case_line(const CaseResult& c) {
   const double ms = c.render_ms + c.compare_ms;
   if (ms > 0) line += "  " + f1(ms) + " ms";
   if (!c.message.empty()) line += "  - " + c.message;
+  // Only keyed choices are named: every other case used its default reference.
+  if (!c.baseline_key.empty() || !c.tolerance_key.empty()) line += "  [baseline " + baseline_text(c) + "]";
   return line;
 }
 

@@ -139,6 +139,7 @@ void case_section(Page& p, const CaseResult& c, int index) {
   p.text(c.id());
   p.close("h2");
   if (!c.message.empty()) p.element("p", c.message, {{"class", "message"}});
+  if (const std::string b = baseline_text(c); !b.empty()) p.element("p", "baseline: " + b, {{"class", "baseline"}});
   if (!c.warnings.empty()) {
     p.open("ul", {{"class", "warnings"}});
     for (const std::string& w : c.warnings) p.element("li", "warning: " + w);
@@ -286,6 +287,7 @@ std::string html_report(const RunResults& results, const HtmlReportOptions& opti
   std::string run;
   for (const auto& [label, value] : {std::pair<const char*, const std::string&>{"tool ", results.tool_version},
                                      {"renderer ", results.renderer},
+                                     {"renderer key ", results.renderer_key},
                                      {"started ", results.started_at},
                                      {"shard ", results.shard}}) {
     if (value.empty()) continue;

@@ -85,6 +85,8 @@ json to_json(const CaseResult& c) {
             {"images", c.images},         {"render_ms", number(c.render_ms)},
             {"compare_ms", number(c.compare_ms)}};
   if (c.metrics) j["metrics"] = to_json(*c.metrics);
+  if (!c.baseline.empty()) j["baseline"] = {{"file", c.baseline}, {"renderer_key", c.baseline_key}};
+  if (!c.tolerance_key.empty()) j["tolerance_key"] = c.tolerance_key;
   j["warnings"] = c.warnings;
   if (!c.profile.empty()) j["profile"] = to_json(c.profile);
   return j;
@@ -288,6 +290,12 @@ CaseResult case_from(const Reader& r, const std::string& source, int version) {
   c.parameters = r.string_map("parameters");
   c.images = r.string_map("images");
   c.warnings = r.string_list("warnings");
+  if (r.has("baseline")) {
+    const Reader b = r.object("baseline");
+    c.baseline = b.string("file");
+    c.baseline_key = b.string_or("renderer_key", "");
+  }
+  c.tolerance_key = r.string_or("tolerance_key", "");
   c.render_ms = r.has("render_ms") ? r.number("render_ms") : 0.0;
   c.compare_ms = r.has("compare_ms") ? r.number("compare_ms") : 0.0;
   if (r.has("profile")) c.profile = stages_from(r, "profile", source);
@@ -318,6 +326,7 @@ std::string results_to_json(const RunResults& results) {
                   {"suite", results.suite},
                   {"tool_version", results.tool_version},
                   {"renderer", results.renderer},
+                  {"renderer_key", results.renderer_key},
                   {"started_at", results.started_at},
                   {"shard", results.shard},
                   {"summary", {{"worst", to_string(results.worst())}, {"counts", counts}}},
@@ -354,6 +363,7 @@ RunResults results_from_json(const std::string& text, const std::string& source)
   out.suite = top.string_or("suite", "");
   out.tool_version = top.string_or("tool_version", "");
   out.renderer = top.string_or("renderer", "");
+  out.renderer_key = top.string_or("renderer_key", "");
   out.started_at = top.string_or("started_at", "");
   out.shard = top.string_or("shard", "1/1");
   const json& cases = top.field("cases");
@@ -385,6 +395,7 @@ RunResults merge_results(const std::vector<RunResults>& shards) {
   out.suite = joined(shards, &RunResults::suite);
   out.tool_version = joined(shards, &RunResults::tool_version);
   out.renderer = joined(shards, &RunResults::renderer);
+  out.renderer_key = joined(shards, &RunResults::renderer_key);
   for (const RunResults& s : shards) {
     if (!s.started_at.empty() && (out.started_at.empty() || s.started_at < out.started_at)) out.started_at = s.started_at;
     out.cases.insert(out.cases.end(), s.cases.begin(), s.cases.end());

@@ -48,6 +48,7 @@ void fill(pugi::xml_document& doc, const RunResults& results) {
   pugi::xml_node properties = suite.append_child("properties");
   for (const auto& [key, value] : {std::pair<const char*, const std::string&>{"tool_version", results.tool_version},
                                    {"renderer", results.renderer},
+                                   {"renderer_key", results.renderer_key},
                                    {"shard", results.shard}}) {
     pugi::xml_node p = properties.append_child("property");
     p.append_attribute("name") = key;
@@ -59,6 +60,12 @@ void fill(pugi::xml_document& doc, const RunResults& results) {
     tc.append_attribute("name") = c.name.c_str();
     tc.append_attribute("time") = (c.render_ms + c.compare_ms) / 1000.0;
     const std::string details = metrics_text(c);
+    if (!c.baseline.empty()) {
+      // Which baseline the case was judged against (keyed or the default).
+      pugi::xml_node p = tc.append_child("properties").append_child("property");
+      p.append_attribute("name") = "baseline";
+      p.append_attribute("value") = baseline_text(c).c_str();
+    }
     auto child = [&](const char* element) {
       pugi::xml_node n = tc.append_child(element);
       n.append_attribute("message") = c.message.empty() ? to_string(c.status) : c.message.c_str();

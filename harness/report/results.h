@@ -58,6 +58,11 @@ struct CaseResult {
   std::map<std::string, std::string> images;      // role -> path relative to the report dir:
                                                   // "reference", "actual", "diff", "mask", "flip"
   double render_ms = 0, compare_ms = 0;
+  // What the case was judged against: the baseline's file name (or the
+  // ground truth), the renderer key it is kept for ("" for the default
+  // reference; harness/runner/renderer_key.h), and the key of the
+  // tolerance_for entry used ("" for the case's own tolerance).
+  std::string baseline, baseline_key, tolerance_key;
   // What a user should know before trusting the result, whatever its status
   // (e.g. the mesh's faces are wound inward: models/mesh_sanity.h). Every
   // report shows them; they do not change the status.
@@ -68,8 +73,24 @@ struct CaseResult {
   bool operator==(const CaseResult&) const = default;
 };
 
+// Which baseline a case was judged against, for people: "sphere@llvmpipe-128.png
+// (renderer key llvmpipe-128)", "sphere.png (default)", with "; tolerance for
+// softpipe" when a keyed tolerance was used; "" when none was (render, errors).
+inline std::string baseline_text(const CaseResult& c) {
+  if (c.baseline.empty()) return "";
+  std::string text = c.baseline;
+  if (!c.baseline_key.empty()) {
+    text += " (renderer key " + c.baseline_key + ")";
+  } else if (c.baseline.find("truth") == std::string::npos) {
+    text += " (default)";
+  }
+  if (!c.tolerance_key.empty()) text += "; tolerance for " + c.tolerance_key;
+  return text;
+}
+
 struct RunResults {
   std::string suite, tool_version, renderer, started_at;
+  std::string renderer_key;   // harness/runner/renderer_key.h
   std::string shard = "1/1";  // "k/n": this file holds shard k of n
   std::vector<CaseResult> cases;
   // With --profile: the run's stages, up to the moment the reports were

@@ -1,6 +1,7 @@
 #include "harness/runner/provenance.h"
 
 #include "harness/core/files.h"
+#include "harness/runner/renderer_key.h"
 
 #include <chrono>
 #include <ctime>
@@ -51,6 +52,7 @@ Provenance current_provenance(const gl::ContextInfo& info) {
     if (std::regex_search(info.gl_renderer, m, bits)) p.llvmpipe_vector_bits = m[1].str();
     p.cpu_features = simd_flags();
   }
+  p.renderer_key = renderer_key(info).text();
   p.date = utc_timestamp();
   return p;
 }
@@ -59,7 +61,7 @@ nlohmann::json to_json(const Provenance& p) {
   return {{"tool_version", p.tool_version}, {"backend", p.backend},   {"device", p.device},
           {"gl_renderer", p.gl_renderer},   {"gl_version", p.gl_version}, {"gl_vendor", p.gl_vendor},
           {"driver", p.driver},             {"cpu_features", p.cpu_features},
-          {"llvmpipe_vector_bits", p.llvmpipe_vector_bits}, {"date", p.date}};
+          {"llvmpipe_vector_bits", p.llvmpipe_vector_bits}, {"renderer_key", p.renderer_key}, {"date", p.date}};
 }
 
 }  // namespace gooch::runner

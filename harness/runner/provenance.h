@@ -19,6 +19,7 @@ struct Provenance {
   std::string driver;                      // e.g. "Mesa 22.3.6", parsed from GL_VERSION
   std::vector<std::string> cpu_features;   // the SIMD flags of /proc/cpuinfo that LLVM can use
   std::string llvmpipe_vector_bits;        // "256" from "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string renderer_key;                // harness/runner/renderer_key.h
   std::string date;                        // UTC, ISO 8601
 };
 

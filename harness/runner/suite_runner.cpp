@@ -1,5 +1,6 @@
 #include "harness/runner/suite_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <fstream>
@@ -21,6 +22,7 @@
 #include "harness/runner/case_hash.h"
 #include "harness/runner/case_truth.h"
 #include "harness/runner/provenance.h"
+#include "harness/runner/renderer_key.h"
 #include "harness/suite/suite_file.h"
 
 namespace gooch::runner {
@@ -166,7 +168,11 @@ std::string colour_note(const suite::CaseSpec& spec) {
 // Writes `actual` as the case's reference and its provenance, unless the
 // old reference still passes (and --all was not given). Runs on the worker
 // thread; what it throws becomes the case's result in as_case_result.
-void bless_case(const suite::Suite& suite, const suite::CaseSpec& spec, const ImageF& actual,
+//
+// `spec.reference` is the baseline judged against and `target` the file
+// written: the same for a plain bless; with --for-renderer the keyed file,
+// judged against the baseline check would pick for that key.
+void bless_case(const suite::Suite& suite, const suite::CaseSpec& spec, const fs::path& target, const ImageF& actual,
                 const RunOptions& options, const Provenance& provenance, report::CaseResult& result) {
   const profile::Scope timed(profile::Stage::compare);
   std::string before = "new";
@@ -186,7 +192,10 @@ void bless_case(const suite::Suite& suite, const suite::CaseSpec& spec, const Im
       result.metrics = m;
       if (s == compare::Verdict::pass && !options.bless_all) {
         result.status = Status::pass;
-        result.message = "kept: within tolerance of the reference";
+        result.message = target == spec.reference
+                             ? "kept: within tolerance of the reference"
+                             : "kept: within tolerance of " + spec.reference.filename().string() +
+                                   ", no keyed baseline needed";
         return;
       }
       char buf[160];
@@ -197,27 +206,32 @@ void bless_case(const suite::Suite& suite, const suite::CaseSpec& spec, const Im
       before = std::string("old reference unreadable: ") + e.what();
     }
   }
-  ensure_dir(spec.reference.parent_path());
-  fs::path prov_path = spec.reference;
+  ensure_dir(target.parent_path());
+  fs::path prov_path = target;
   prov_path.replace_extension(".provenance.json");
   // Checked again right before the writes: a symbolic link swapped in since
   // the suite was read cannot lead bless out of the suite's folder.
-  require_inside(spec.reference, suite.dir, "bless");
+  require_inside(target, suite.dir, "bless");
   require_inside(prov_path, suite.dir, "bless");
   WriteOptions w;
   w.metadata["gooch:case"] = spec.name;
   w.metadata["gooch:colour"] = colour_note(spec);
   w.metadata["gooch:renderer"] = provenance.gl_renderer;
-  const WriteOptions exact = exact_write_options(spec, spec.reference.extension().string());
+  w.metadata["gooch:renderer-key"] = provenance.renderer_key;
+  const WriteOptions exact = exact_write_options(spec, target.extension().string());
   w.depth = exact.depth;
-  write_image(spec.reference.string(), actual, w);  // atomic: temporary file, then rename
+  write_image(target.string(), actual, w);  // atomic: temporary file, then rename
   nlohmann::json prov = to_json(provenance);
   prov["case"] = spec.name;
-  prov["reference"] = spec.reference.filename().string();
+  prov["reference"] = target.filename().string();
+  if (options.bless_for_renderer) prov["for_renderer_key"] = result.baseline_key;
   prov["parameters"] = spec.describe();
   write_text_atomically(prov_path, prov.dump(2) + "\n");
   result.status = Status::pass;
-  result.message = "blessed (" + before + ")";
+  result.message = target == spec.reference
+                       ? "blessed (" + before + ")"
+                       : "blessed " + target.filename().string() + " (" + before +
+                             (before == "new" ? "" : ", against " + spec.reference.filename().string()) + ")";
 }
 
 // render: writes the case's image into the output folder. Runs on the
@@ -386,14 +400,15 @@ struct RunShared {
 };
 
 // The job that finishes a rendered case in the run's mode, on the worker.
-std::function<report::CaseResult()> finishing_job(const RunShared& run, const suite::CaseSpec& spec, int case_index,
-                                                  ImageF image, report::CaseResult result) {
-  return [&run, &spec, case_index, image = std::move(image), result = std::move(result)]() {
+std::function<report::CaseResult()> finishing_job(const RunShared& run, const suite::CaseSpec& spec,
+                                                  const fs::path& bless_target, int case_index, ImageF image,
+                                                  report::CaseResult result) {
+  return [&run, &spec, &bless_target, case_index, image = std::move(image), result = std::move(result)]() {
     const profile::CaseScope worker_case(case_index);
     return as_case_result(result, &report::CaseResult::compare_ms, [&](report::CaseResult& r) {
       switch (run.options.mode) {
         case Mode::check: check_case(spec, image, run.references, run.options, &run.report_images, r); break;
-        case Mode::bless: bless_case(run.suite, spec, image, run.options, run.provenance, r); break;
+        case Mode::bless: bless_case(run.suite, spec, bless_target, image, run.options, run.provenance, r); break;
         case Mode::render: write_render(spec, image, run.options, r); break;
       }
     });
@@ -436,15 +451,59 @@ report::RunResults new_run(const suite::Suite& suite, const RunOptions& options,
   run.suite = suite.name;
   run.tool_version = GOOCH_VERSION;
   run.renderer = provenance.gl_renderer + " (" + provenance.backend + ", " + provenance.driver + ")";
+  run.renderer_key = provenance.renderer_key;
   run.started_at = utc_timestamp();
   run.shard = std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count);
   return run;
 }
 
-report::CaseResult new_case_result(const suite::Suite& suite, const suite::CaseSpec& spec, const RunOptions& options) {
+// A case as this renderer judges it (renderer_key.h): `spec` with the
+// baseline check picks as its reference and the keyed tolerance that
+// matches; for bless, the file written.
+struct ResolvedCase {
+  suite::CaseSpec spec;
+  fs::path bless_target;
+  std::string baseline_key, tolerance_key;
+};
+
+ResolvedCase resolve_for_renderer(const suite::CaseSpec& original, const std::string& running,
+                                  const RunOptions& options) {
+  ResolvedCase c{original, original.reference, "", ""};
+  if (options.against_truth || options.mode == Mode::render) return c;
+  // bless --for-renderer judges as check would on a renderer of the key it writes.
+  const std::string key = options.mode == Mode::bless && options.bless_for_renderer
+                              ? (options.bless_for_renderer->empty() ? running : *options.bless_for_renderer)
+                              : running;
+  if (options.mode == Mode::bless && !options.bless_for_renderer) {
+    // A plain bless judges against and writes the default reference, as it always has.
+  } else {
+    const Baseline b = select_baseline(original.reference, key);
+    c.spec.reference = b.path;
+    c.baseline_key = b.key;
+  }
+  if (const auto keyed = select_tolerance(original.tolerance_for, key)) {
+    c.tolerance_key = keyed->first;
+    c.spec.tolerance = keyed->second;
+  }
+  if (options.mode == Mode::bless && options.bless_for_renderer) {
+    c.bless_target = keyed_reference(original.reference, key);
+    c.baseline_key = key;
+  }
+  return c;
+}
+
+report::CaseResult new_case_result(const suite::Suite& suite, const ResolvedCase& resolved, const RunOptions& options) {
+  const suite::CaseSpec& spec = resolved.spec;
   report::CaseResult result;
   result.suite = suite.name;
   result.name = spec.name;
+  if (options.mode != Mode::render) {
+    result.baseline = options.against_truth ? "ground truth"
+                      : options.mode == Mode::bless ? resolved.bless_target.filename().string()
+                                                    : spec.reference.filename().string();
+    result.baseline_key = resolved.baseline_key;
+    result.tolerance_key = resolved.tolerance_key;
+  }
   result.tolerance = options.against_truth ? spec.truth_tolerance : spec.tolerance;
   result.parameters = spec.describe();
   return result;
@@ -475,9 +534,23 @@ std::vector<const suite::CaseSpec*> run_cases(const suite::Suite& suite, const R
 
 report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer, const RunOptions& options,
                              const ReferenceSource& references) {
-  const std::vector<const suite::CaseSpec*> cases = run_cases(suite, options);
-  prepare_run(suite, cases, renderer, options);
+  const std::vector<const suite::CaseSpec*> selected = run_cases(suite, options);
+  prepare_run(suite, selected, renderer, options);
   const Provenance provenance = current_provenance(renderer.context().info());
+  if (options.mode == Mode::bless && options.bless_for_renderer && !options.bless_for_renderer->empty()) {
+    const std::string& key = *options.bless_for_renderer;
+    if (const std::string why = key_problem(key); !why.empty()) throw Error(ExitCode::usage, "--for-renderer: " + why);
+    if (!key_match(key, provenance.renderer_key)) {
+      throw Error(ExitCode::usage, "--for-renderer " + key + ": not this renderer's key or its first fields (" +
+                                       provenance.renderer_key + "); bless writes only what this renderer rendered");
+    }
+  }
+  // Each case as this renderer judges it; the pointers stay valid for the run.
+  std::vector<ResolvedCase> resolved;
+  resolved.reserve(selected.size());
+  for (const suite::CaseSpec* c : selected) resolved.push_back(resolve_for_renderer(*c, provenance.renderer_key, options));
+  std::vector<const suite::CaseSpec*> cases;
+  for (const ResolvedCase& c : resolved) cases.push_back(&c.spec);
   report::RunResults run = new_run(suite, options, provenance);
   IncrementalState incremental(options);
   // The report's images are made durable in batches (files.h: one syncfs
@@ -492,7 +565,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
       const suite::CaseSpec& spec = *cases[index];
       const int case_index = int(index);
       const profile::CaseScope this_case(case_index);
-      report::CaseResult result = new_case_result(suite, spec, options);
+      report::CaseResult result = new_case_result(suite, resolved[index], options);
       if (options.explain) {
         std::fprintf(options.console, "%s:\n%s", spec.name.c_str(), renderer.plan(spec).describe().c_str());
       }
@@ -516,13 +589,22 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
         continue;
       }
       // The previous case's finishing ran while this one rendered.
-      pipeline.finish_on_worker(finishing_job(shared, spec, case_index, std::move(*image), std::move(result)));
+      pipeline.finish_on_worker(
+          finishing_job(shared, spec, resolved[index].bless_target, case_index, std::move(*image), std::move(result)));
     }
     pipeline.drain();
   }
   report_images.commit();
   incremental.save(run.cases);
   std::fprintf(options.console, "%s\n", report::summary_line(run).c_str());
+  if (options.mode != Mode::render && !options.against_truth) {
+    const auto keyed = std::count_if(resolved.begin(), resolved.end(), [](const ResolvedCase& c) {
+      return !c.baseline_key.empty() || !c.tolerance_key.empty();
+    });
+    std::fprintf(options.console, "renderer key %s: %zd of %zu cases %s a keyed baseline or tolerance\n",
+                 provenance.renderer_key.c_str(), std::ptrdiff_t(keyed), resolved.size(),
+                 options.mode == Mode::bless ? "wrote or judged by" : "judged by");
+  }
   return run;
 }
 

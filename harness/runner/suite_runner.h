@@ -6,6 +6,11 @@
 // suite; the comparison and file writes of one case run on a worker thread
 // while GL renders the next.
 //
+// Baselines per renderer (renderer_key.h): check judges each case against
+// the most specific baseline kept for the running renderer's key, with the
+// case's keyed tolerance where one matches, and every report names the
+// baseline used.
+//
 // check never writes into the suite's folder: its images and reports go to
 // RunOptions::out_dir.
 //
@@ -18,6 +23,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "harness/report/results.h"
@@ -39,6 +45,12 @@ struct RunOptions {
   int shard_index = 1, shard_count = 1;  // --shard I/N
   std::filesystem::path out_dir;        // images and reports
   bool bless_all = false;               // bless: rewrite passing cases too
+  // bless --for-renderer [KEY]: write each case's baseline for this renderer
+  // key (the running renderer's key or the first fields of it; "" the whole
+  // key) beside the default reference, never the default or another key's;
+  // a case that passes against the baseline check would pick is kept.
+  // nullopt: a plain bless, which writes the default references.
+  std::optional<std::string> bless_for_renderer;
   bool write_all_images = false;        // check: write the actual image of passing cases too
   bool explain = false;                 // print each case's render plan
   bool against_truth = false;           // check: judge with each case's truth_tolerance

@@ -110,7 +110,10 @@ struct CaseSpec {
   glm::dvec4 background{1.0, 1.0, 1.0, 1.0};
   compare::Tolerance tolerance;        // against the stored reference
   compare::Tolerance truth_tolerance = truth_tolerance_default();  // against the ground truth (check --against truth)
-  std::filesystem::path reference;  // absolute path of the reference image
+  std::filesystem::path reference;  // absolute path of the reference image (the default baseline)
+  // Tolerances for renderers whose key starts with the map's key
+  // (harness/runner/renderer_key.h): the longest match replaces `tolerance`.
+  std::map<std::string, compare::Tolerance> tolerance_for;
   // The user's own shader draws the surface instead of the built-in model's
   // GLSL (docs/suite-format.md, "Your own shader"); `lighting` is then what
   // it is expected to compute, which the ground truth renders.
@@ -148,6 +151,7 @@ struct CaseSpec {
     // Visited only where a case has one, so that the hashes and truth keys
     // of the cases without stay what they were.
     if (shader) f("shader", *shader);
+    if (!tolerance_for.empty()) f("tolerance_for", tolerance_for);
   }
 };
 

@@ -16,6 +16,7 @@
 #include "harness/core/error.h"
 #include "harness/core/files.h"
 #include "harness/core/paths.h"
+#include "harness/core/renderer_key.h"
 
 namespace gooch::suite {
 namespace fs = std::filesystem;
@@ -615,7 +616,26 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
   }
   read_tolerance(r, "tolerance", c.tolerance);
   read_tolerance(r, "truth_tolerance", c.truth_tolerance);
+  if (const toml::table* keyed = r.table("tolerance_for")) {
+    // Each key's table starts from the tolerance resolved so far (the
+    // defaults', then the case's) or from the same key's table of the defaults.
+    Reader k(*keyed, r.file(), r.where() + ": tolerance_for");
+    for (const auto& [name, node] : *keyed) {
+      const std::string key(name.str());
+      if (const std::string why = key_problem(key); !why.empty()) k.fail(&node, key, why);
+      if (!node.is_table()) k.fail(&node, key, std::string("expected a tolerance table, got ") + Reader::type_name(node));
+      compare::Tolerance tol = c.tolerance_for.count(key) ? c.tolerance_for.at(key) : c.tolerance;
+      read_tolerance(k, key.c_str(), tol);
+      c.tolerance_for[key] = tol;
+    }
+    k.finish();
+  }
   if (auto s = r.string("reference")) {
+    if (fs::path(*s).filename().string().find('@') != std::string::npos) {
+      r.fail(t.get("reference"), "reference",
+             "a reference's file name may not hold '@': it separates a renderer key in keyed baselines "
+             "(<stem>@<key>.png)");
+    }
     c.reference = suite_path(r, t.get("reference"), "reference", *s, dir, options);
     check_named_input(r, t.get("reference"), "reference", c.reference, kMaxImageFileBytes, "reference image", false);
   }

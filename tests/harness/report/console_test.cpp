@@ -19,6 +19,23 @@ TEST(Console, CaseLine) {
   EXPECT_EQ(case_line(run.cases[4]), "ERROR paper/broken  12.8 ms  - cannot load mesh 'x.obj'");
 }
 
+TEST(Console, OnlyKeyedBaselinesAreNamedOnTheCaseLine) {
+  CaseResult c;
+  c.suite = "paper";
+  c.name = "sphere";
+  c.baseline = "sphere.png";
+  EXPECT_EQ(case_line(c).find("baseline"), std::string::npos) << case_line(c);
+  c.baseline = "sphere@softpipe.png";
+  c.baseline_key = "softpipe";
+  EXPECT_NE(case_line(c).find("[baseline sphere@softpipe.png (renderer key softpipe)]"), std::string::npos)
+      << case_line(c);
+  c.baseline_key.clear();
+  c.baseline = "sphere.png";
+  c.tolerance_key = "llvmpipe-128";
+  EXPECT_NE(case_line(c).find("[baseline sphere.png (default); tolerance for llvmpipe-128]"), std::string::npos)
+      << case_line(c);
+}
+
 TEST(Console, SummaryLineFormat) {
   const RunResults run = testing::sample_run();
   const std::string line = summary_line(run);

@@ -25,6 +25,7 @@ inline RunResults sample_run() {
   r.suite = "paper";
   r.tool_version = "0.1.0";
   r.renderer = "llvmpipe (LLVM 15.0.6, 256 bits)";
+  r.renderer_key = "llvmpipe-256-avx2-mesa22.3.6";
   r.started_at = "2026-01-02T03:04:05Z";
   r.shard = "1/1";
 
@@ -63,6 +64,9 @@ inline RunResults sample_run() {
   fail.message = "12 pixels differ (fraction 0.12 > max_fraction 0.1) <b>not bold</b>";
   fail.tolerance.flip_mean = 0.05;
   fail.metrics = m;
+  fail.baseline = "torus~20~3Cmetal~3E@llvmpipe-128.png";  // judged by a keyed baseline and tolerance
+  fail.baseline_key = "llvmpipe-128";
+  fail.tolerance_key = "llvmpipe";
   fail.images = {{"reference", "images/torus ref.png"}, {"actual", "images/torus-actual.png"},
                  {"flip", "images/torus-flip.png"}};
 

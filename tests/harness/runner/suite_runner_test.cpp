@@ -13,6 +13,7 @@
 #include "harness/image_io/image_io.h"
 #include "harness/report/json_results.h"
 #include "harness/runner/case_hash.h"
+#include "harness/runner/renderer_key.h"
 #include "harness/runner/suite_runner.h"
 #include "harness/suite/suite_file.h"
 #include "tests/support/gl_test.h"
@@ -140,6 +141,106 @@ TEST_F(GlSuiteRunner, BlessWritesNewAndFailingCasesOnlyAndCheckThenPasses) {
     }
   }
   EXPECT_EQ(run(s, Mode::check, dir / "check3").worst(), Status::pass);
+}
+
+// Baselines per renderer: bless --for-renderer writes the running key's
+// file only, check then judges by it and every report names it.
+TEST_F(GlSuiteRunner, BlessForRendererWritesOnlyTheCurrentKeyAndCheckNamesTheBaselineUsed) {
+  suite::Suite s = write_suite(0.4);
+  run(s, Mode::bless, dir / "bless");
+  const std::string key = renderer_key(context->info()).text();
+  const fs::path suite_dir = dir / "suite";
+  const auto bless_for = [&](const std::optional<std::string>& k) {
+    GlCaseRenderer renderer(*context);
+    RunOptions o;
+    o.mode = Mode::bless;
+    o.bless_for_renderer = k;
+    o.console = std::tmpfile();
+    report::RunResults r = run_suite(s, renderer, o);
+    std::fclose(o.console);
+    return r;
+  };
+  // Another renderer's baseline, which nothing here may touch.
+  const std::string foreign = "someone_elses_gpu-driver1.0";
+  fs::copy_file(suite_dir / "sphere-gooch.png", suite_dir / ("sphere-gooch@" + foreign + ".png"));
+  const std::string foreign_before = slurp(suite_dir / ("sphere-gooch@" + foreign + ".png"));
+
+  // Everything passes against the default: nothing keyed is written.
+  report::RunResults r = bless_for(std::string());
+  for (const auto& c : r.cases) EXPECT_NE(c.message.find("no keyed baseline needed"), std::string::npos) << c.message;
+  EXPECT_FALSE(fs::exists(suite_dir / ("sphere-gooch@" + key + ".png")));
+
+  // This renderer now renders the gooch cases differently (b changed):
+  // bless --for-renderer writes their keyed files, not the defaults.
+  const std::string default_before = slurp(suite_dir / "sphere-gooch.png");
+  const std::string lambert_before = slurp(suite_dir / "sphere-lambert.png");
+  s = write_suite(0.9);
+  r = bless_for(std::string());
+  EXPECT_EQ(r.worst(), Status::pass);
+  EXPECT_TRUE(fs::exists(suite_dir / ("sphere-gooch@" + key + ".png")));
+  EXPECT_TRUE(fs::exists(suite_dir / ("cube-gooch@" + key + ".png")));
+  EXPECT_TRUE(fs::exists(suite_dir / ("sphere-gooch@" + key + ".provenance.json")));
+  EXPECT_NE(slurp(suite_dir / ("sphere-gooch@" + key + ".provenance.json")).find("\"renderer_key\": \"" + key + "\""),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(suite_dir / ("sphere-lambert@" + key + ".png")));  // it still passes against the default
+  EXPECT_EQ(slurp(suite_dir / "sphere-gooch.png"), default_before);
+  EXPECT_EQ(slurp(suite_dir / "sphere-lambert.png"), lambert_before);
+  EXPECT_EQ(slurp(suite_dir / ("sphere-gooch@" + foreign + ".png")), foreign_before);
+
+  // check picks the keyed baselines, and the reports say so.
+  r = run(s, Mode::check, dir / "check");
+  EXPECT_EQ(r.worst(), Status::pass);
+  EXPECT_EQ(r.renderer_key, key);
+  for (const auto& c : r.cases) {
+    const bool keyed = c.name != "sphere-lambert";
+    EXPECT_EQ(c.baseline, keyed ? c.name + "@" + key + ".png" : c.name + ".png") << c.name;
+    EXPECT_EQ(c.baseline_key, keyed ? key : "") << c.name;
+  }
+  const std::string json = slurp(dir / "check" / "results.json");
+  EXPECT_NE(json.find("\"renderer_key\": \"" + key + "\""), std::string::npos);
+  EXPECT_NE(json.find("\"file\": \"sphere-gooch@" + key + ".png\""), std::string::npos);
+  EXPECT_NE(slurp(dir / "check" / "junit.xml").find("sphere-gooch@" + key + ".png (renderer key " + key + ")"),
+            std::string::npos);
+  EXPECT_NE(slurp(dir / "check" / "index.html").find("baseline: sphere-gooch@" + key + ".png"), std::string::npos);
+  EXPECT_NE(slurp(dir / "check" / "index.html").find("baseline: sphere-lambert.png (default)"), std::string::npos);
+
+  // A prefix of the key writes <case>@<prefix>; another renderer's key is refused.
+  const std::string first_field = key.substr(0, key.find('-'));
+  s = write_suite(0.2);
+  r = bless_for(first_field);
+  EXPECT_TRUE(fs::exists(suite_dir / ("sphere-gooch@" + first_field + ".png")));
+  EXPECT_EQ(slurp(suite_dir / "sphere-gooch.png"), default_before);
+  try {
+    bless_for(foreign);
+    ADD_FAILURE() << "bless --for-renderer " << foreign << " was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::usage);
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+  }
+  // A plain bless keeps today's behaviour: the defaults, nothing keyed.
+  const std::string keyed_before = slurp(suite_dir / ("sphere-gooch@" + key + ".png"));
+  run(s, Mode::bless, dir / "bless2");
+  EXPECT_NE(slurp(suite_dir / "sphere-gooch.png"), default_before);
+  EXPECT_EQ(slurp(suite_dir / ("sphere-gooch@" + key + ".png")), keyed_before);
+}
+
+TEST_F(GlSuiteRunner, AKeyedToleranceJudgesOnlyTheRenderersItMatches) {
+  suite::Suite s = write_suite(0.4);
+  run(s, Mode::bless, dir / "bless");
+  const std::string key = renderer_key(context->info()).text();
+  const std::string first_field = key.substr(0, key.find('-'));
+  const auto with_tolerance_for = [&](const std::string& k) {
+    write_suite(0.9);
+    std::ofstream(dir / "suite" / "suite.toml", std::ios::app)
+        << "tolerance_for.\"" << k << "\" = { threshold = 1.0 }\n";  // the last case: cube-gooch
+    return suite::load_suite(dir / "suite");
+  };
+  report::RunResults r = run(with_tolerance_for(first_field), Mode::check, dir / "check1");
+  EXPECT_EQ(status_of(r, "cube-gooch"), Status::pass);
+  EXPECT_EQ(status_of(r, "sphere-gooch"), Status::fail);
+  for (const auto& c : r.cases) EXPECT_EQ(c.tolerance_key, c.name == "cube-gooch" ? first_field : "") << c.name;
+  r = run(with_tolerance_for("someone_elses_gpu"), Mode::check, dir / "check2");
+  EXPECT_EQ(status_of(r, "cube-gooch"), Status::fail);
 }
 
 TEST_F(GlSuiteRunner, ShardsCoverTheSuiteAndMerge) {

@@ -17,12 +17,15 @@ TEST(CaseFields, VisitNamesEveryFieldOfEveryCaseStruct) {
     const CaseSpec s;
     [[maybe_unused]] const auto& [name, caption, model, transform, camera, light, lighting, has_lighting, per_vertex,
                                   srgb_output, edges, width, height, samples, color_format, background, tolerance,
-                                  truth_tolerance, reference, shader] = s;
-    // `shader` is visited only where a case has one (its hash stays as before otherwise).
+                                  truth_tolerance, reference, tolerance_for, shader] = s;
+    // `shader` and `tolerance_for` are visited only where a case has them
+    // (its hash stays as before otherwise).
     EXPECT_EQ(visited_field_count(s), 19);
     CaseSpec with = s;
     with.shader.emplace();
     EXPECT_EQ(visited_field_count(with), 20);
+    with.tolerance_for["softpipe"] = {};
+    EXPECT_EQ(visited_field_count(with), 21);
   }
   {
     const scene::UserShaderSpec s;

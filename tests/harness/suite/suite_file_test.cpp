@@ -544,3 +544,38 @@ TEST(SuiteFile, HostileValuesOfEveryKeyAreAcceptedOrGoochErrorsNeverOtherExcepti
 
 }  // namespace
 }  // namespace gooch::suite
+
+namespace gooch::suite {
+namespace {
+
+TEST(SuiteFile, KeyedTolerancesStartFromTheResolvedToleranceAndKeysAreChecked) {
+  const Suite s = parse_suite(
+      "[defaults]\ntolerance = { threshold = 0.01, shift_radius = 1 }\n"
+      "tolerance_for.softpipe = { max_fraction = 0.02 }\n"
+      "[[case]]\nname = \"c\"\nmodel = \"sphere\"\nlighting = { model = \"lambert\" }\n"
+      "tolerance_for.\"llvmpipe-128\" = { threshold = 0.03 }\n",
+      "/tmp/x/suite.toml");
+  const CaseSpec& c = s.cases.at(0);
+  ASSERT_EQ(c.tolerance_for.size(), 2u);
+  EXPECT_EQ(c.tolerance_for.at("softpipe").max_fraction, 0.02);
+  EXPECT_EQ(c.tolerance_for.at("softpipe").threshold, 0.01);  // from the defaults' tolerance
+  EXPECT_EQ(c.tolerance_for.at("llvmpipe-128").threshold, 0.03);
+  EXPECT_EQ(c.tolerance_for.at("llvmpipe-128").shift_radius, 1);
+  EXPECT_EQ(c.tolerance.threshold, 0.01);
+
+  std::string e = error_of(std::string(kCase) + "tolerance_for.\"LLVM pipe\" = { threshold = 0.1 }\n");
+  EXPECT_NE(e.find("/tmp/x/suite.toml:5"), std::string::npos) << e;
+  EXPECT_NE(e.find("tolerance_for: LLVM pipe: renderer key 'LLVM pipe' holds 'L'"), std::string::npos) << e;
+  e = error_of(std::string(kCase) + "tolerance_for.softpipe = 3\n");
+  EXPECT_NE(e.find("expected a tolerance table"), std::string::npos) << e;
+  e = error_of(std::string(kCase) + "tolerance_for.softpipe = { treshold = 3 }\n");
+  EXPECT_NE(e.find("unknown key 'treshold'"), std::string::npos) << e;
+}
+
+TEST(SuiteFile, AnExplicitReferenceMayNotHoldTheKeySeparator) {
+  const std::string e = error_of(std::string(kCase) + "reference = \"c@softpipe.png\"\n");
+  EXPECT_NE(e.find("reference: a reference's file name may not hold '@'"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace gooch::suite

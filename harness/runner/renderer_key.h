@@ -1,0 +1,69 @@
+#pragma once
+// The renderer key: a short, stable identity of what rendered an image, and
+// the rule that picks a case's baseline by it (docs/suite-format.md,
+// "Baselines per renderer").
+//
+// A key is fields joined by '-', most general first:
+//   renderer  GL_RENDERER before any '(' in lower case, runs of other
+//             characters as '_' ("llvmpipe", "softpipe", "nvidia_geforce_rtx_4090_pcie_sse2")
+//   bits      llvmpipe only: the vector width it compiled for, from
+//             GL_RENDERER ("llvmpipe (LLVM 15.0.6, 256 bits)" -> "256";
+//             LP_NATIVE_VECTOR_WIDTH and GALLIUM_OVERRIDE_CPU_CAPS change it)
+//   caps      llvmpipe only: the CPU features it compiled for: the value of
+//             GALLIUM_OVERRIDE_CPU_CAPS where Mesa honours it (nosse, sse,
+//             sse2, sse3, ssse3, sse4.1, avx), else the best the CPU has
+//             (avx512, avx2, avx, sse4.1, sse2); GL_RENDERER does not say it
+//   driver    "mesa22.3.6" from GL_VERSION, else the vendor's first word and
+//             the version after the GL version ("nvidia535.104.05")
+// e.g. "llvmpipe-256-avx512-mesa22.3.6", "llvmpipe-128-sse2-mesa22.3.6",
+// "softpipe-mesa22.3.6". Field values hold only [a-z0-9._], so the key is
+// its own file name (file_stem keeps it as it is).
+//
+// A stored key matches the running one when its fields are the first fields
+// of the running key, whole fields only ("llvmpipe-128" matches
+// "llvmpipe-128-sse2-mesa22.3.6", "llvmpipe-12" matches nothing); among the
+// matching ones the longest (the exact key first) is the most specific. No
+// key (the default baseline) matches every renderer and comes last.
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/compare/image_compare.h"
+#include "harness/core/renderer_key.h"
+#include "harness/gl/context.h"
+
+namespace gooch::runner {
+
+struct RendererKey {
+  // (name, value), most general first: renderer, [bits, caps,] driver.
+  std::vector<std::pair<std::string, std::string>> fields;
+  std::string text() const;  // the values joined by '-'
+  bool operator==(const RendererKey&) const = default;
+};
+
+// Reads the environment through `getenv` (tests pass their own).
+using Getenv = std::function<const char*(const char*)>;
+RendererKey renderer_key(const gl::ContextInfo& info, const Getenv& getenv = nullptr);
+
+// A case's baseline: the file and the key it is kept for ("" for the default).
+struct Baseline {
+  std::filesystem::path path;
+  std::string key;
+  std::string describe() const;  // "sphere@llvmpipe-128.png (renderer key llvmpipe-128)"
+};
+
+// The most specific baseline of `reference` that exists for `running`: a
+// keyed file (keyed_reference in paths.h) for the longest matching prefix,
+// else the default `reference` itself (whether or not it exists).
+Baseline select_baseline(const std::filesystem::path& reference, const std::string& running);
+
+// The keyed tolerance of the longest key in `keyed` that matches `running`,
+// with that key; nullopt when none does.
+std::optional<std::pair<std::string, compare::Tolerance>> select_tolerance(
+    const std::map<std::string, compare::Tolerance>& keyed, const std::string& running);
+
+}  // namespace gooch::runner
