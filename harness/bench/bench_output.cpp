@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -20,6 +19,7 @@
 
 #include "harness/core/error.h"
 #include "harness/core/files.h"
+#include "harness/core/printf_text.h"
 #include "harness/report/html_report.h"
 
 extern char** environ;
@@ -32,9 +32,7 @@ namespace {
 
 std::string number(double v) {
   if (std::isnan(v)) return "";  // not measured (a line coverage without lines)
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
+  return printf_text("%.9g", v);
 }
 
 nlohmann::json or_null(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }

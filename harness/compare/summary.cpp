@@ -2,31 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 
 #include "harness/compare/flip.h"
+#include "harness/core/printf_text.h"
 
 namespace gooch::compare {
 namespace {
-
-__attribute__((format(printf, 1, 2))) std::string printf_text(const char* format, ...) {
-  char buf[96];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buf, sizeof buf, format, args);
-  va_end(args);
-  return buf;
-}
 
 std::string percent(std::size_t n, std::size_t total) {
   return printf_text("%.4g%%", total ? 100.0 * double(n) / double(total) : 0.0);
 }
 
 std::string line(const char* name, const std::string& value) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%-11s", name);
-  return std::string(buf) + value + "\n";
+  return printf_text("%-11s", name) + value + "\n";
 }
 
 std::string upper(const char* s) {

@@ -1,15 +1,14 @@
 #include "harness/compare/tolerance_fields.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "harness/core/printf_text.h"
 
 namespace gooch::compare {
 namespace {
 
 std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
+  return printf_text("%g", v);
 }
 
 }  // namespace

@@ -12,13 +12,13 @@
 #include <cerrno>
 #include <chrono>
 #include <climits>
-#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <mutex>
 #include <set>
 
 #include "harness/core/error.h"
+#include "harness/core/printf_text.h"
 #include "harness/core/profile.h"
 
 namespace gooch {
@@ -353,17 +353,10 @@ bool input_exists(const fs::path& path) {
 }
 
 std::string describe_size(std::uint64_t bytes) {
-  char buf[64];
-  if (bytes >= (std::uint64_t(1) << 30)) {
-    std::snprintf(buf, sizeof buf, "%.1f GiB", double(bytes) / double(std::uint64_t(1) << 30));
-  } else if (bytes >= (std::uint64_t(1) << 20)) {
-    std::snprintf(buf, sizeof buf, "%.1f MiB", double(bytes) / double(std::uint64_t(1) << 20));
-  } else if (bytes >= 1024) {
-    std::snprintf(buf, sizeof buf, "%.1f KiB", double(bytes) / 1024.0);
-  } else {
-    std::snprintf(buf, sizeof buf, "%llu bytes", static_cast<unsigned long long>(bytes));
-  }
-  return buf;
+  if (bytes >= (std::uint64_t(1) << 30)) return printf_text("%.1f GiB", double(bytes) / double(std::uint64_t(1) << 30));
+  if (bytes >= (std::uint64_t(1) << 20)) return printf_text("%.1f MiB", double(bytes) / double(std::uint64_t(1) << 20));
+  if (bytes >= 1024) return printf_text("%.1f KiB", double(bytes) / 1024.0);
+  return printf_text("%llu bytes", static_cast<unsigned long long>(bytes));
 }
 
 std::string utc_timestamp() {

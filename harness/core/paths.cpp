@@ -1,8 +1,7 @@
 #include "harness/core/paths.h"
 
-#include <cstdio>
-
 #include "harness/core/error.h"
+#include "harness/core/printf_text.h"
 
 namespace gooch {
 
@@ -36,9 +35,7 @@ std::string first_control(std::string_view s) {
       if (next >= 0x80 && next <= 0x9F) code = next;  // U+0080-U+009F in UTF-8
     }
     if (code != 0x110000) {
-      char buf[48];
-      std::snprintf(buf, sizeof buf, "U+%04X at byte %zu", code, i + 1);
-      return buf;
+      return printf_text("U+%04X at byte %zu", code, i + 1);
     }
   }
   return "";

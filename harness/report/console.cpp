@@ -4,21 +4,19 @@
 
 #include <cstdio>
 
+#include "harness/core/printf_text.h"
+
 namespace gooch::report {
 namespace {
 
 // Literal formats only (-Wformat-nonliteral): 4 significant digits, and
 // milliseconds to one decimal.
 std::string g4(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
+  return printf_text("%.4g", v);
 }
 
 std::string f1(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
+  return printf_text("%.1f", v);
 }
 
 }  // namespace

@@ -4,13 +4,13 @@
 
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <vector>
 
 #include "harness/core/error.h"
 #include "harness/core/files.h"
+#include "harness/core/printf_text.h"
 #include "harness/report/console.h"
 
 namespace gooch::report {
@@ -19,9 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return printf_text("%.6g", v);
 }
 
 class Page {

@@ -1,8 +1,8 @@
 #include "harness/report/profile_report.h"
 
 #include <algorithm>
-#include <cstdarg>
-#include <cstdio>
+
+#include "harness/core/printf_text.h"
 
 namespace gooch::report {
 
@@ -25,15 +25,6 @@ std::vector<StageTime> rows(const profile::StageTotals& main, const profile::Sta
   return out;
 }
 
-__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
-  char buf[256];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  return buf;
-}
-
 }  // namespace
 
 RunProfile run_profile(const profile::Snapshot& snapshot) {
@@ -51,21 +42,21 @@ std::vector<StageTime> case_profile(const profile::Snapshot& snapshot, int case_
 }
 
 std::string profile_table(const RunProfile& profile, const std::vector<CaseResult>& cases, std::size_t slowest) {
-  std::string t = format("profile: wall %.1f ms; stages on the main thread (the critical path) and on other "
+  std::string t = printf_text("profile: wall %.1f ms; stages on the main thread (the critical path) and on other "
                          "threads (overlapping it)\n",
                          profile.wall_ms);
-  t += format("  %-22s %10s %7s %10s %7s %6s\n", "stage", "main ms", "% wall", "other ms", "count", "hits");
+  t += printf_text("  %-22s %10s %7s %10s %7s %6s\n", "stage", "main ms", "% wall", "other ms", "count", "hits");
   double other = 0;
   for (const StageTime& s : profile.stages) {
-    t += format("  %-22s %10.1f %6.1f%% %10.1f %7llu %6llu\n", s.stage.c_str(), s.main_ms,
+    t += printf_text("  %-22s %10.1f %6.1f%% %10.1f %7llu %6llu\n", s.stage.c_str(), s.main_ms,
                 profile.wall_ms > 0 ? 100.0 * s.main_ms / profile.wall_ms : 0.0, s.other_ms,
                 static_cast<unsigned long long>(s.count), static_cast<unsigned long long>(s.hits));
     other += s.other_ms;
   }
   const double main = profile.main_ms();
-  t += format("  %-22s %10.1f %6.1f%% %10.1f\n", "sum", main, profile.wall_ms > 0 ? 100.0 * main / profile.wall_ms : 0.0,
+  t += printf_text("  %-22s %10.1f %6.1f%% %10.1f\n", "sum", main, profile.wall_ms > 0 ? 100.0 * main / profile.wall_ms : 0.0,
               other);
-  t += format("  %-22s %10.1f %6.1f%%   (start-up before the clock started, and what no stage covers)\n",
+  t += printf_text("  %-22s %10.1f %6.1f%%   (start-up before the clock started, and what no stage covers)\n",
               "unaccounted", profile.wall_ms - main,
               profile.wall_ms > 0 ? 100.0 * (profile.wall_ms - main) / profile.wall_ms : 0.0);
   std::vector<const CaseResult*> order;
@@ -87,9 +78,9 @@ std::string profile_table(const RunProfile& profile, const std::vector<CaseResul
       });
       std::string top;
       for (std::size_t k = 0; k < std::min<std::size_t>(3, s.size()); ++k) {
-        top += format("%s%s %.1f", k ? ", " : "", s[k].stage.c_str(), s[k].main_ms + s[k].other_ms);
+        top += printf_text("%s%s %.1f", k ? ", " : "", s[k].stage.c_str(), s[k].main_ms + s[k].other_ms);
       }
-      t += format("    %-32s %8.1f  (", order[i]->name.c_str(), total(order[i])) + top + ")\n";
+      t += printf_text("    %-32s %8.1f  (", order[i]->name.c_str(), total(order[i])) + top + ")\n";
     }
   }
   return t;

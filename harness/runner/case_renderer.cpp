@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "harness/core/error.h"
+#include "harness/core/printf_text.h"
 #include "harness/core/profile.h"
 #include "harness/render/lighting_binding.h"
 #include "lighting/models.h"
@@ -72,19 +73,17 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
     p.passes.push_back(l);
   }
   if (p.backface_silhouettes) {
-    char offset[160];
     const double w = spec.edges.silhouette_width;
     const float factor = render::BackfaceSilhouettePass::offset_factor(p.silhouette_method, float(w));
+    std::string offset;
     if (p.silhouette_method == scene::SilhouetteMethod::backface_lines) {
-      std::snprintf(offset, sizeof offset,
-                    "silhouettes: back faces as %g px lines (glPolygonMode GL_LINE, glLineWidth), "
-                    "glPolygonOffset(%g, -1), depth GL_LEQUAL, no extraction",
-                    w, double(factor));
+      offset = printf_text("silhouettes: back faces as %g px lines (glPolygonMode GL_LINE, glLineWidth), "
+                           "glPolygonOffset(%g, -1), depth GL_LEQUAL, no extraction",
+                           w, double(factor));
     } else {
-      std::snprintf(offset, sizeof offset,
-                    "silhouettes: back faces filled, glPolygonOffset(%g, -1) for %g px, depth GL_LEQUAL, "
-                    "no extraction",
-                    double(factor), w);
+      offset = printf_text("silhouettes: back faces filled, glPolygonOffset(%g, -1) for %g px, depth GL_LEQUAL, "
+                           "no extraction",
+                           double(factor), w);
     }
     p.passes.push_back(offset);
   }
@@ -205,18 +204,17 @@ RenderPlan GlCaseRenderer::plan(const suite::CaseSpec& spec) {
     const render::LineWidthLimits limits = render::query_line_width_limits();
     const float requested = float(spec.edges.silhouette_width);
     const float drawn = render::drawn_line_width(requested, limits, spec.samples);
-    char note[256];
     if (spec.samples > 1) {
-      std::snprintf(note, sizeof note, "glLineWidth %g: %s %g px (GL_SMOOTH_LINE_WIDTH_RANGE %g..%g, multisampled lines)",
-                    double(requested), drawn == requested ? "drawn at" : "CLAMPED to", double(drawn),
-                    double(limits.smooth_min), double(limits.smooth_max));
+      p.line_width_note =
+          printf_text("glLineWidth %g: %s %g px (GL_SMOOTH_LINE_WIDTH_RANGE %g..%g, multisampled lines)",
+                      double(requested), drawn == requested ? "drawn at" : "CLAMPED to", double(drawn),
+                      double(limits.smooth_min), double(limits.smooth_max));
     } else {
-      std::snprintf(note, sizeof note, "glLineWidth %g: %s %g px (GL_ALIASED_LINE_WIDTH_RANGE %g..%g; aliased lines "
-                    "round to whole pixels)",
-                    double(requested), drawn == requested ? "drawn at" : "ROUNDED/CLAMPED to", double(drawn),
-                    double(limits.aliased_min), double(limits.aliased_max));
+      p.line_width_note = printf_text(
+          "glLineWidth %g: %s %g px (GL_ALIASED_LINE_WIDTH_RANGE %g..%g; aliased lines round to whole pixels)",
+          double(requested), drawn == requested ? "drawn at" : "ROUNDED/CLAMPED to", double(drawn),
+          double(limits.aliased_min), double(limits.aliased_max));
     }
-    p.line_width_note = note;
   }
   return p;
 }

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <functional>
 #include <type_traits>
-#include <cstdio>
 
 #include "harness/core/error.h"
 #include "harness/core/files.h"
 #include "harness/core/paths.h"
+#include "harness/core/printf_text.h"
 #include "harness/image_io/image_io.h"
 #include "harness/runner/case_hash.h"
 #include "harness/runner/case_renderer.h"
@@ -260,14 +260,12 @@ std::string failing_regions(const ImageF& regions, const ImageF& mask, const Ima
   for (int i : order) {
     const double pixels = 100.0 * count[std::size_t(i)] / total, share = 100.0 * error[std::size_t(i)] / total_error;
     if (pixels < 1.0 && share < 1.0 && !out.empty()) continue;
-    char buf[200];
     if (out.empty()) {
-      std::snprintf(buf, sizeof buf, "fails on the %s: %.0f%% of failing pixels, %.0f%% of their error",
-                    region_name(TruthRegion(i)), pixels, share);
+      out += printf_text("fails on the %s: %.0f%% of failing pixels, %.0f%% of their error",
+                         region_name(TruthRegion(i)), pixels, share);
     } else {
-      std::snprintf(buf, sizeof buf, "; %s %.0f%%, %.0f%%", region_name(TruthRegion(i)), pixels, share);
+      out += printf_text("; %s %.0f%%, %.0f%%", region_name(TruthRegion(i)), pixels, share);
     }
-    out += buf;
   }
   return out;
 }

@@ -1,9 +1,9 @@
 #include "harness/runner/figure_measures.h"
 
 #include <algorithm>
-#include <cstdio>
 
 #include "harness/core/error.h"
+#include "harness/core/printf_text.h"
 #include "lighting/colour.h"
 
 namespace gooch::runner {
@@ -48,9 +48,7 @@ LightnessRange lightness_range(const ImageF& display, const std::vector<std::uin
 
 std::string describe(const LightnessRange& r) {
   if (r.pixels == 0) return "L*: no surface pixels";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "L* %.1f to %.1f", r.min, r.max);
-  return buf;
+  return printf_text("L* %.1f to %.1f", r.min, r.max);
 }
 
 }  // namespace gooch::runner

@@ -13,6 +13,7 @@
 #include "harness/core/error.h"
 #include "harness/core/files.h"
 #include "harness/core/paths.h"
+#include "harness/core/printf_text.h"
 #include "harness/core/profile.h"
 #include "harness/image_io/image_io.h"
 #include "harness/report/console.h"
@@ -198,10 +199,10 @@ void bless_case(const suite::Suite& suite, const suite::CaseSpec& spec, const fs
                                    ", no keyed baseline needed";
         return;
       }
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%s: rms %.5f, max %.4f, %zu pixels over threshold",
-                    s == compare::Verdict::pass ? "rewritten (--all)" : "was failing", m.rms, m.max_error, m.count_fail);
-      before = m.size_mismatch ? "was failing: " + m.message : buf;
+      before = m.size_mismatch ? "was failing: " + m.message
+                               : printf_text("%s: rms %.5f, max %.4f, %zu pixels over threshold",
+                                             s == compare::Verdict::pass ? "rewritten (--all)" : "was failing", m.rms,
+                                             m.max_error, m.count_fail);
     } catch (const Error& e) {
       before = std::string("old reference unreadable: ") + e.what();
     }

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <memory>
 
+#include "harness/core/printf_text.h"
 #include "harness/gl/gl.h"
 #include "harness/scene/camera.h"
 #include "harness/render/gpu_mesh.h"
@@ -303,8 +303,7 @@ void depth_ratios(Renderer& r, const GeometryStressOptions& o, std::vector<Stres
       wrong_pixels(camera, DepthFormat::d32f, &worst);
       note = "FALLBACK: no glClipControl, standard d32f; " + note;
     }
-    char name[64];
-    std::snprintf(name, sizeof name, "geometry.depth_ratio.1e%d", int(std::lround(std::log10(ratio))));
+    const std::string name = printf_text("geometry.depth_ratio.1e%d", int(std::lround(std::log10(ratio))));
     StressResult result = make_result(name, std::uint64_t(o.size) * std::uint64_t(o.size), worst, 0.0, note);
     if (!reversed && result.status == Status::fail) result.status = Status::warn;
     out.push_back(result);
@@ -342,8 +341,7 @@ void constant_normal_cases(Renderer& r, const GeometryStressOptions& o, std::vec
   std::vector<View> views;
   for (double degrees : {1.0, 0.1, 0.01}) {
     const double a = glm::radians(degrees);
-    char name[48];
-    std::snprintf(name, sizeof name, "geometry.grazing.%gdeg", degrees);
+    const std::string name = printf_text("geometry.grazing.%gdeg", degrees);
     views.push_back({name, &plane, {0.0, -std::sin(a), -std::cos(a)}});
   }
   views.push_back({"geometry.slivers", &slivers, {0.0, 0.0, -1.0}});
@@ -429,8 +427,7 @@ void sphere_cases(Renderer& r, const GeometryStressOptions& o, std::vector<Stres
     lighting::PhongParams p;
     p.exponent = e;
     p.kd = Color(0.5);
-    char name[48];
-    std::snprintf(name, sizeof name, "geometry.exponent.%g", e);
+    const std::string name = printf_text("geometry.exponent.%g", e);
     cases.emplace_back(name, p);
   }
   for (int variant : {lighting::metal_sig98, lighting::metal_iti}) {

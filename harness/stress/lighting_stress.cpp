@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "harness/core/error.h"
+#include "harness/core/printf_text.h"
 
 namespace gooch::stress {
 
@@ -14,9 +14,7 @@ using lighting::Color;
 namespace {
 
 std::string vec_text(const glm::vec3& a) {
-  char s[96];
-  std::snprintf(s, sizeof s, "(%.9g, %.9g, %.9g)", double(a.x), double(a.y), double(a.z));
-  return s;
+  return printf_text("(%.9g, %.9g, %.9g)", double(a.x), double(a.y), double(a.z));
 }
 
 std::string sample_text(const std::string& variant, const ShadingSample& s) {

@@ -1,8 +1,9 @@
 #include "harness/stress/stress_result.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
+
+#include "harness/core/printf_text.h"
 
 namespace gooch::stress {
 
@@ -24,11 +25,9 @@ StressResult make_result(std::string name, std::uint64_t evaluations, const Wors
 }
 
 std::string format_result(const StressResult& r) {
-  char line[512];
-  std::snprintf(line, sizeof line, "%-44s %10llu evals  worst %-9.3g tol %-8.3g %s", r.name.c_str(),
-                static_cast<unsigned long long>(r.evaluations), r.worst_error, r.tolerance,
-                r.status == Status::pass ? "PASS" : r.status == Status::fail ? "FAIL" : to_string(r.status));
-  std::string s = line;
+  std::string s = printf_text("%-44s %10llu evals  worst %-9.3g tol %-8.3g %s", r.name.c_str(),
+                              static_cast<unsigned long long>(r.evaluations), r.worst_error, r.tolerance,
+                              r.status == Status::pass ? "PASS" : r.status == Status::fail ? "FAIL" : to_string(r.status));
   if (!r.where.empty()) s += "  at " + r.where;
   if (!r.note.empty()) s += "  (" + r.note + ")";
   return s;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/core/printf_text.h"
 #include "harness/scene/camera.h"
 #include "harness/render/gpu_mesh.h"
 #include "harness/render/lighting_binding.h"
@@ -77,9 +78,7 @@ double max_channel_error(const Color& a, const Color& b) {
 }
 
 std::string describe(const char* what, const glm::vec3& v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s(%.4f, %.4f, %.4f)", what, double(v.x), double(v.y), double(v.z));
-  return buf;
+  return printf_text("%s(%.4f, %.4f, %.4f)", what, double(v.x), double(v.y), double(v.z));
 }
 
 class GlLightingTwins : public testing::GlTest {};
