@@ -135,18 +135,6 @@ std::string value_text(const T& v) {
   }
 }
 
-// Whether a value lies in its range (every component; integers are whole by type).
-template <typename T>
-bool in_range(const T& v, const FieldRange& r) {
-  if constexpr (std::is_same_v<T, bool>) {
-    return true;
-  } else if constexpr (std::is_same_v<T, Vec3>) {
-    return r.contains(v.x) && r.contains(v.y) && r.contains(v.z);
-  } else {
-    return r.contains(double(v));
-  }
-}
-
 }  // namespace
 
 std::string cross_field_error(const AnyParams& params) {
@@ -159,18 +147,6 @@ std::string cross_field_error(const AnyParams& params) {
         }
       },
       params);
-}
-
-std::string parameter_error(const AnyParams& params) {
-  std::string error;
-  AnyParams copy = params;
-  visit_fields(copy, [&](const char* name, const auto& value, const FieldRange& range) {
-    using T = std::decay_t<decltype(value)>;
-    if (error.empty() && !in_range(value, range)) {
-      error = std::string(name) + ": " + value_text(value) + " is outside " + range_text<T>(range);
-    }
-  });
-  return error.empty() ? cross_field_error(params) : error;
 }
 
 std::string parameter_table_markdown() {

@@ -71,12 +71,9 @@ std::vector<std::string> field_names(const AnyParams& params);
 // cpu_only_fields, e.g. the metal stripe table's inputs); empty for most.
 std::span<const std::string_view> cpu_only_fields(const AnyParams& params);
 
-// The first parameter of the held model outside its declared range
-// (lighting/field_range.h), else the first broken cross-field rule, as
-// "<field>: <why>"; empty when every parameter holds. The suite reader checks
-// the same per key, with the key's position in the file.
-std::string parameter_error(const AnyParams& params);
-// Only the cross-field rule of the held model (empty when it has none or holds).
+// The cross-field rule of the held model, as "<field>: <why>" (empty when it
+// has none or it holds). Ranges of single fields (lighting/field_range.h) are
+// checked by the suite reader per key, with the key's position in the file.
 std::string cross_field_error(const AnyParams& params);
 
 // Every model's fields with their defaults and ranges, and the cross-field

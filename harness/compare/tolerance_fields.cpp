@@ -37,13 +37,6 @@ const std::vector<ToleranceField>& tolerance_fields() {
   return fields;
 }
 
-const ToleranceField* find_tolerance_field(const std::string& name) {
-  for (const ToleranceField& f : tolerance_fields()) {
-    if (name == f.name) return &f;
-  }
-  return nullptr;
-}
-
 std::string ToleranceField::option() const {
   std::string o = std::string("--") + name;
   for (char& c : o) c = c == '_' ? '-' : c;

@@ -41,9 +41,6 @@ struct ToleranceField {
 // In the order of the suite format's table.
 const std::vector<ToleranceField>& tolerance_fields();
 
-// The field named `name` (suite spelling), or null.
-const ToleranceField* find_tolerance_field(const std::string& name);
-
 // The table of docs/suite-format.md's "Tolerance" section.
 std::string tolerance_table_markdown();
 
