@@ -6,8 +6,9 @@
 // milliseconds.
 //
 // Exit codes: 0 pass, 1 warn, 2 fail; 6 when an image cannot be read or the
-// sizes differ (both named); 5 for a bad option; 7 when an output image
-// cannot be written.
+// sizes differ (both named); 5 for a bad option (an output over an input, or
+// one whose extension gooch does not write); 7 when an output image cannot be
+// written.
 #include <cstdio>
 #include <future>
 #include <memory>
@@ -113,6 +114,14 @@ compare::Tolerance resolve_tolerance(const CompareOptions& o) {
 }
 
 int run_compare(const CompareOptions& o) {
+  // An output gooch cannot write (--diff x.xyz) is refused before a suite or
+  // an image is read, not found after the comparison (exit 5, not 7).
+  for (const auto& [option, path] : {std::pair{"--diff", &o.diff}, {"--mask", &o.mask}, {"--flip-map", &o.flip_map}}) {
+    if (!path->empty() && !writable_image_path(*path)) {
+      throw Error(ExitCode::usage, std::string(option) + " " + *path + ": gooch writes images as " +
+                                       writable_image_extensions_text() + " (the format follows the extension)");
+    }
+  }
   const compare::Tolerance tolerance = resolve_tolerance(o);
   // An output written over an input (--diff ref.png) would replace the image
   // being judged: refused before anything is read (exit 5).
@@ -257,7 +266,7 @@ Run add_compare_command(CLI::App& app) {
       ->capture_default_str();
   app.add_flag("--flip", o->flip, "compute LDR-FLIP (mean, weighted percentiles, max) even when no bound asks for it");
   app.add_flag("--json", o->json, "print the result as JSON");
-  app.add_option("--diff", o->diff, "write |test - reference| x --diff-scale here (PNG, EXR, ...)");
+  app.add_option("--diff", o->diff, "write |test - reference| x --diff-scale here (.png, .exr, .tif, .tiff)");
   app.add_option("--diff-scale", o->diff_scale, "amplification of --diff")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();

@@ -93,17 +93,27 @@ void preload_image_backend() {
 
 namespace {
 
-bool png_path(const std::string& path) {
+std::string lower_extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-  return ext == ".png";
+  return ext;
 }
+
+bool png_path(const std::string& path) { return lower_extension(path) == ".png"; }
 
 void write_bytes(const std::string& path, const std::vector<unsigned char>& bytes, DurableBatch* batch) {
   write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), batch);
 }
 
 }  // namespace
+
+bool writable_image_path(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  for (const char* e : kWritableImageExtensions) {
+    if (ext == e) return true;
+  }
+  return false;
+}
 
 void write_image(const std::string& path, const ImageF& image, const WriteOptions& options, DurableBatch* batch) {
   const profile::Scope timed(profile::Stage::encode);  // the write inside is charged to its own stages

@@ -18,6 +18,7 @@
 // values gooch gives it as they are.
 
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
@@ -38,6 +39,20 @@ struct WriteOptions {
   int png_compression = 6;            // zlib level 0-9 (1 is ~3x faster than 6 and fine for reports)
   std::map<std::string, std::string> metadata;  // written as string attributes (e.g. provenance)
 };
+
+// The file extensions write_image writes (lower case, with the dot; any case
+// is accepted): PNG through libspng, the others through OpenImageIO's
+// writers that can encode into memory (see oiio_module.cpp).
+inline constexpr const char* kWritableImageExtensions[] = {".png", ".exr", ".tif", ".tiff"};
+// Whether `path`'s extension is one of kWritableImageExtensions.
+bool writable_image_path(const std::string& path);
+// ".png, .exr, .tif or .tiff", for messages.
+inline std::string writable_image_extensions_text() {
+  std::string s;
+  const std::size_t n = std::size(kWritableImageExtensions);
+  for (std::size_t i = 0; i < n; ++i) s += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + kWritableImageExtensions[i];
+  return s;
+}
 
 // Encodes in memory, then hands the bytes to write_file_atomically
 // (harness/core/files.h): a reader never sees a half-written image, a failed

@@ -49,7 +49,7 @@ std::vector<unsigned char> encode_pixels(const std::string& path, int width, int
   auto out = OIIO::ImageOutput::create(format.empty() ? path : format, &memory);
   if (!out || !out->supports("ioproxy")) {
     throw Error(ExitCode::output, path + ": no image writer for '" + target.extension().string() +
-                                      "' (use .png, .exr or .tif): " + OIIO::geterror());
+                                      "' (use " + writable_image_extensions_text() + "): " + OIIO::geterror());
   }
   OIIO::TypeDesc file_type = type_of(options.depth);
   if (format == "png" && (options.depth == PixelDepth::f16 || options.depth == PixelDepth::f32)) {

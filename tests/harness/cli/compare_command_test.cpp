@@ -221,6 +221,42 @@ TEST_F(CompareCommand, AnOutputThatIsAnInputIsRefused) {
   EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
 }
 
+// An output in a format gooch does not write is refused before anything is
+// read (exit 5 naming the option and the extensions gooch writes), not found
+// after the comparison (it was exit 7): with inputs that do not exist and a
+// suite that does not exist, the answer is still the option's.
+TEST_F(CompareCommand, AnOutputGoochCannotWriteIsRefusedBeforeReading) {
+  const std::string a = file("a.png", picture()), b = file("b.png", picture(3));
+  const std::string missing = (dir / "missing.png").string();
+  for (const char* option : {"--diff", "--mask", "--flip-map"}) {
+    const std::string out = (dir / "x.xyz").string();
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"compare", a, b, option, out},
+          std::vector<std::string>{"compare", missing, missing, option, out},
+          std::vector<std::string>{"compare", a, b, "--tolerance-from", (dir / "none.toml").string(), "--case", "c",
+                                   option, out}}) {
+      const GoochRun r = run_gooch(args);
+      EXPECT_EQ(r.code, 5) << r.err;
+      EXPECT_NE(r.err.find(std::string(option) + " " + out), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(".png, .exr, .tif or .tiff"), std::string::npos) << r.err;
+      EXPECT_EQ(r.err.find("missing.png"), std::string::npos) << r.err;
+      EXPECT_EQ(r.err.find("none.toml"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(out));
+  }
+  // No extension at all is refused the same way.
+  EXPECT_EQ(run_gooch({"compare", a, b, "--diff", (dir / "diff").string()}).code, 5);
+  // Every extension the message names is written (any case), and read back
+  // at the image's size.
+  for (const char* name : {"d.png", "d.exr", "d.tif", "d.tiff", "D.PNG"}) {
+    const std::string out = (dir / name).string();
+    const GoochRun r = run_gooch({"compare", a, b, "--diff", out});
+    EXPECT_EQ(r.code, 2) << name << ": " << r.err;
+    ASSERT_TRUE(fs::exists(out)) << name;
+    EXPECT_EQ(read_image_info(out).width, 64) << name;
+  }
+}
+
 TEST_F(CompareCommand, UnreadableFilesAreExitSixNamingTheFile) {
   const std::string a = file("a.png", picture());
   const std::string cut = (dir / "cut.png").string();
