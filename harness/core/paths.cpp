@@ -23,8 +23,9 @@ int hex_value(char c) {
   return -1;  // lower case is never written, so never read
 }
 
-// The first control character of `s` as "U+0000 at byte 3", or "".
-std::string first_control(std::string_view s) {
+}  // namespace
+
+std::string first_control_character(std::string_view s) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
     unsigned code = 0x110000;
@@ -40,6 +41,8 @@ std::string first_control(std::string_view s) {
   }
   return "";
 }
+
+namespace {
 
 fs::path resolved(const fs::path& path) {
   std::error_code ec;
@@ -90,7 +93,7 @@ std::string name_of_file_stem(std::string_view stem) {
 
 std::string name_problem(std::string_view name) {
   if (name.empty()) return "expected a non-empty name";
-  if (const std::string c = first_control(name); !c.empty()) {
+  if (const std::string c = first_control_character(name); !c.empty()) {
     return "a name must not contain control characters (" + c + ")";
   }
   const std::size_t bytes = file_stem(name).size();
@@ -102,7 +105,7 @@ std::string name_problem(std::string_view name) {
 }
 
 std::string path_problem(std::string_view path) {
-  if (const std::string c = first_control(path); !c.empty()) {
+  if (const std::string c = first_control_character(path); !c.empty()) {
     return "a path must not contain control characters (" + c + ")";
   }
   return "";

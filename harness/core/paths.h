@@ -49,6 +49,10 @@ std::string file_stem(std::string_view name);
 // The inverse of file_stem; empty when `stem` is not one it makes.
 std::string name_of_file_stem(std::string_view stem);
 
+// The first control character of `s` (U+0000-U+001F, U+007F, and
+// U+0080-U+009F as UTF-8) as "U+0000 at byte 3", or "" when it has none.
+std::string first_control_character(std::string_view s);
+
 // What makes `name` unusable as a name of files, or "" when nothing does:
 // a control character (U+0000-U+001F, U+007F, U+0080-U+009F: a NUL once
 // truncated a path so that bless overwrote the suite's mesh), or a file stem

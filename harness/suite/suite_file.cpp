@@ -104,6 +104,20 @@ class Reader {
     return s;
   }
 
+  // Text drawn on a contact sheet (a case's caption, a figure's title and
+  // caption): text() without control characters, which the sheet's font
+  // cannot draw and its word wrap would not see (a tab or newline inside a
+  // word, an escape sequence reaching a terminal through the report).
+  std::optional<std::string> drawn_text(const std::string& key) {
+    std::optional<std::string> s = text(key);
+    if (s) {
+      if (const std::string c = first_control_character(*s); !c.empty()) {
+        fail(node(key), key, "drawn text must not contain control characters (" + c + ")");
+      }
+    }
+    return s;
+  }
+
   // An array of `count` numbers (or `alt_count` if nonzero) in [lo, hi].
   std::optional<std::vector<double>> numbers(const std::string& key, size_t count, double lo, double hi,
                                              size_t alt_count = 0) {
@@ -553,7 +567,7 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
                       const LoadOptions& options, CaseSpec& c) {
   Reader r(t, file, where);
   r.allow("name");
-  if (auto s = r.text("caption")) c.caption = *s;
+  if (auto s = r.drawn_text("caption")) c.caption = *s;
   read_model(r, c, dir, options);
   if (const toml::table* tr = r.table("transform")) {
     Reader x(*tr, file, r.where() + ": transform");
@@ -914,8 +928,8 @@ Suite parse_suite(const std::string& text, const fs::path& file, const LoadOptio
       }
       Reader named(*ft, file, "figure '" + f.name + "'");
       named.allow("name");
-      f.title = named.text("title").value_or(f.name);
-      f.caption = named.text("caption").value_or("");
+      f.title = named.drawn_text("title").value_or(f.name);
+      f.caption = named.drawn_text("caption").value_or("");
       f.measure = named.string("measure", {"lightness"}).value_or("");
       const toml::node* rows = named.node("rows");
       const toml::array* ra = rows ? rows->as_array() : nullptr;
