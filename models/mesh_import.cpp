@@ -154,6 +154,11 @@ class Tokens {
 std::string ply_body_mismatch(std::string_view bytes) { return ply_body_mismatch(bytes, nullptr); }
 
 std::string ply_body_mismatch(std::string_view bytes, std::string* canonical) {
+  return ply_body_mismatch(bytes, canonical, nullptr);
+}
+
+std::string ply_body_mismatch(std::string_view bytes, std::string* canonical, std::uint64_t* declared_faces) {
+  if (declared_faces) *declared_faces = 0;
   if (bytes.substr(0, 3) != "ply") return "";
   // end_header at the start of a line. Debian's assimp 5.2 reads past the
   // buffer (SIGSEGV) on a binary PLY whose header never ends (found by
@@ -242,6 +247,11 @@ std::string ply_body_mismatch(std::string_view bytes, std::string* canonical) {
   if (canonical && bytes.substr(0, body) != clean + "end_header\n") {
     *canonical = clean + "end_header\n" + std::string(bytes.substr(body));
   }
+  if (declared_faces) {
+    for (const PlyElement& e : elements) {
+      if (e.name == "face") *declared_faces += e.count;
+    }
+  }
   if (elements.empty()) return "";
   const std::string declared = "the PLY header declares " + element_counts(elements);
   if (format == "ascii") {
@@ -300,6 +310,10 @@ std::string ply_body_mismatch(std::string_view bytes, std::string* canonical) {
   return "";
 }
 
+namespace {
+constexpr const char* kCapWhy = " (models/mesh.h: about 11 GB to render and compare at the cap)";
+}  // namespace
+
 Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options, ImportReport* report) {
   const std::string name = file.string();
   // The whole file first, through the one checked reader (a regular file of
@@ -310,9 +324,18 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
   if (extension == ".ply" || extension == ".PLY") {
     // The counts of the header against the body, before assimp trusts them.
     std::string canonical;
-    if (const std::string why = ply_body_mismatch(*bytes, &canonical); !why.empty()) {
-      throw Error(ExitCode::input, name + ": " + why);
+    std::uint64_t declared_faces = 0;
+    const std::string why = ply_body_mismatch(*bytes, &canonical, &declared_faces);
+    // The triangle cap from the header's face count (a face is at least one
+    // triangle), before the body is looked at: a file over the cap is exit 9
+    // whether or not its body holds the faces, and assimp never parses (or
+    // allocates for) the 16 million faces or more it declares.
+    if (declared_faces > options.max_triangles) {
+      throw Error(ExitCode::unsupported, name + ": " + std::to_string(declared_faces) +
+                                             " faces declared by its PLY header, above the cap of " +
+                                             std::to_string(options.max_triangles) + " triangles" + kCapWhy);
     }
+    if (!why.empty()) throw Error(ExitCode::input, name + ": " + why);
     // assimp reads the header as checked here, and nothing else of it.
     if (!canonical.empty()) bytes = std::make_shared<const std::string>(std::move(canonical));
   }
@@ -348,7 +371,7 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
       faces += part->mNumFaces;
       vertices += part->mNumVertices;
     }
-    const std::string why = " (models/mesh.h: about 11 GB to render and compare at the cap)";
+    const std::string why = kCapWhy;
     if (!triangles_only && faces > options.max_triangles) {
       // As read, before triangulation (parts holding surfaces: a polygon
       // makes one triangle or more).

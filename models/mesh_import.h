@@ -6,6 +6,7 @@
 // crease-aware normals if the file has none, and normalised to a unit
 // bounding box with the original placement kept in Mesh::source_transform.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -43,7 +44,8 @@ struct ImportReport {
 };
 
 // Throws gooch::Error(ExitCode::unsupported) for a mesh above
-// kMaxMeshTriangles or kMaxMeshVertices, and gooch::Error(ExitCode::input)
+// kMaxMeshTriangles or kMaxMeshVertices (a PLY whose header declares more
+// faces than the triangle cap: from the header, before any face is read), and gooch::Error(ExitCode::input)
 // naming the file: missing or
 // unreadable, a format assimp does not know, a file assimp cannot parse
 // (with assimp's reason), a PLY whose body does not hold what its header
@@ -67,5 +69,9 @@ std::string ply_body_mismatch(std::string_view bytes);
 // importer is given, so that assimp's looser header parser sees nothing this
 // one did not (it found "element" inside a comment and read past its buffer).
 std::string ply_body_mismatch(std::string_view bytes, std::string* canonical);
+// The same; `declared_faces` receives the header's count of `face` elements
+// (0 when the header is refused before its elements are known), so that
+// import_mesh applies the triangle cap before the body is read.
+std::string ply_body_mismatch(std::string_view bytes, std::string* canonical, std::uint64_t* declared_faces);
 
 }  // namespace gooch::models

@@ -330,6 +330,34 @@ TEST_F(MeshImport, MeshesOverTheCapsAreUnsupported) {
   EXPECT_EQ(import_mesh(file, caps).triangle_count(), 12u);  // at the caps: accepted
 }
 
+// A PLY's header count of faces meets the triangle cap before any face is
+// read: over it is unsupported whether the body holds the faces or not (a
+// body cut short is no longer the first thing said); at it, the body is
+// checked and imported as before.
+TEST_F(MeshImport, PlyFacesDeclaredOverTheCapAreUnsupportedFromTheHeader) {
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n1 1 0\n";
+  std::uint64_t declared = 99;
+  EXPECT_EQ(ply_body_mismatch(header + vertices, nullptr, &declared).substr(0, 24), "the PLY header declares ");
+  EXPECT_EQ(declared, 2u);
+  ImportOptions caps;
+  caps.max_triangles = 1;
+  for (const std::string& body : {vertices + "3 0 1 2\n3 1 3 2\n", vertices}) {
+    try {
+      import_mesh(write("two.ply", header + body), caps);
+      ADD_FAILURE() << "imported";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::unsupported) << e.what();
+      EXPECT_NE(std::string(e.what()).find("two.ply: 2 faces declared by its PLY header, above the cap of 1 triangles"),
+                std::string::npos) << e.what();
+    }
+  }
+  caps.max_triangles = 2;
+  EXPECT_EQ(import_mesh(write("two.ply", header + vertices + "3 0 1 2\n3 1 3 2\n"), caps).triangle_count(), 2u);
+  expect_input_error(write("two.ply", header + vertices), "the body ends inside face 1 of 2");
+}
+
 TEST_F(MeshImport, InvalidIndicesAreNamed) {
   expect_input_error(write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"), "");
 }

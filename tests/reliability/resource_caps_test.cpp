@@ -78,8 +78,13 @@ TEST_F(GlResourceCaps, AReferenceDeclaringAnotherSizeIsAMismatchReadFromItsHeade
 }
 
 TEST_F(GlResourceCaps, AMeshOverTheCapEndsTheRunBeforeAnythingRenders) {
-  // A binary PLY of three vertices and kMaxMeshTriangles + 1 faces (218 MB):
-  // the smallest file over the cap that is otherwise valid.
+  // A binary PLY whose header declares kMaxMeshTriangles + 1 faces, with
+  // three vertices and one face of body (under 200 bytes): import_mesh
+  // applies the cap to the header's count before any face is read, so the
+  // file need not hold the 218 MB of faces it declares (which took assimp
+  // about 14 s to parse when this test wrote them all). The cap as counted
+  // after assimp's import (faces as read, triangles after triangulation) is
+  // tested in tests/models/mesh_import_test.cpp with lowered caps.
   const std::size_t faces = models::kMaxMeshTriangles + 1;
   {
     std::ofstream ply(work / "suite" / "many.ply", std::ios::binary);
@@ -92,13 +97,10 @@ TEST_F(GlResourceCaps, AMeshOverTheCapEndsTheRunBeforeAnythingRenders) {
     face[0] = 3;
     const std::int32_t corners[3] = {0, 1, 2};
     std::memcpy(face.data() + 1, corners, sizeof corners);
-    std::string block;
-    for (int i = 0; i < 4096; ++i) block += face;
-    for (std::size_t written = 0; written < faces; written += 4096) {
-      ply.write(block.data(), std::streamsize(std::min<std::size_t>(4096, faces - written) * 13));
-    }
+    ply.write(face.data(), std::streamsize(face.size()));
     ASSERT_TRUE(ply.good());
   }
+  ASSERT_LT(fs::file_size(work / "suite" / "many.ply"), 512u);
   std::ofstream(work / "suite" / "suite.toml")
       << "[defaults]\nresolution = 16\nsamples = 1\nlighting = { model = \"lambert\" }\n"
          "[[case]]\nname = \"a-sphere\"\nmodel = \"sphere\"\n"
@@ -107,7 +109,7 @@ TEST_F(GlResourceCaps, AMeshOverTheCapEndsTheRunBeforeAnythingRenders) {
   const testing::GoochRun r = testing::run_gooch({"render", (work / "suite").string(), "--out", out.string()});
   EXPECT_EQ(r.code, 9) << r.err << r.out;
   EXPECT_NE(r.err.find("case b-many: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("many.ply: 16777217 faces as read, above the cap of 16777216 triangles"),
+  EXPECT_NE(r.err.find("many.ply: 16777217 faces declared by its PLY header, above the cap of 16777216 triangles"),
             std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("PASS"), std::string::npos) << "a case rendered: " << r.out;
   EXPECT_FALSE(fs::exists(out / "a-sphere.png"));
