@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "harness/cli/commands.h"
 #include "harness/core/error.h"
@@ -116,17 +117,37 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
     }
     run.images_dir = o.images;
   }
-  auto ctx = [&] {
+  // GL is needed to render, and for the ground truth at GL's own sample
+  // positions (--spp 0). check --images against the references, or against
+  // a truth of --spp N, needs none: no context is opened, so an engine's
+  // images can be judged on a machine without a GL backend (the report's
+  // renderer then says where the images came from).
+  const bool needs_gl = o.images.empty() || (o.against == "truth" && o.spp == 0);
+  std::unique_ptr<gl::Context> ctx;
+  if (needs_gl) {
     const profile::Scope timed(profile::Stage::context);
-    return gl::create_context(o.context);
-  }();
+    try {
+      ctx = gl::create_context(o.context);
+    } catch (const Error& e) {
+      if (e.code() != ExitCode::no_context || o.images.empty()) throw;
+      throw Error(e.code(), std::string(e.what()) +
+                                "\n(check --images --against truth samples the truth where this machine's GL puts "
+                                "a target's samples; --spp N needs no GL)");
+    }
+  }
   // PNG needs no OpenImageIO (image_io.h). When the run will need it (EXR
   // of the ground truth's cache, references in other formats), it loads on
   // a worker while the first cases render (after the context: both would
   // hold the dynamic loader's lock), unless an incremental check may need no
   // image at all.
   if (!run.incremental && needs_image_backend(s, o.against == "truth")) preload_image_backend();
-  runner::GlCaseRenderer renderer(*ctx);
+  std::optional<runner::GlCaseRenderer> renderer_storage;
+  if (ctx) {
+    renderer_storage.emplace(*ctx);
+  } else {
+    renderer_storage.emplace();  // meshes and edges only (the truth's, the caps')
+  }
+  runner::GlCaseRenderer& renderer = *renderer_storage;
   renderer.set_mesh_cache(mesh_cache_folder(s, what));
   runner::ReferenceSource references = runner::stored_references();
   if (o.against == "truth") {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 
@@ -126,6 +127,18 @@ void Context::finish_setup(ProcAddress resolve, bool debug) {
 
 std::unique_ptr<Context> create_context(const ContextOptions& options) {
   const std::string& b = options.backend;
+  // GOOCH_NO_GL (set, not empty): every backend is treated as missing, as on
+  // a machine with none: the tests of the commands that need no GL (check
+  // --images) prove it with this, and a user can too. An unknown backend
+  // name is still a usage error.
+  if (const char* no_gl = std::getenv("GOOCH_NO_GL"); no_gl && *no_gl) {
+    for (const char* known : {"auto", "egl", "egl-device", "egl-surfaceless", "osmesa"}) {
+      if (b == known) {
+        throw Error(ExitCode::no_context, "no GL backend: GOOCH_NO_GL is set, so backend '" + b +
+                                              "' is treated as missing (unset it to render)");
+      }
+    }
+  }
   if (b == "egl-device") return create_egl_device_context(options);
   if (b == "egl-surfaceless") return create_egl_surfaceless_context(options);
   if (b == "osmesa") return create_osmesa_context(options);

@@ -88,7 +88,9 @@ class Context {
 
 // Creates a context as the options ask; throws gooch::Error (ExitCode::usage
 // for an unknown backend or device name, ExitCode::no_context when no
-// context could be made) naming the call that failed and its error.
+// context could be made) naming the call that failed and its error. With
+// the environment variable GOOCH_NO_GL set (non-empty), no backend is tried:
+// ExitCode::no_context, as on a machine with no GL backend at all.
 std::unique_ptr<Context> create_context(const ContextOptions& options);
 
 // Backend factories (one file each).

@@ -177,8 +177,14 @@ models::EdgeSegments case_lines(const suite::CaseSpec& spec, const models::EdgeC
   return s;
 }
 
-GlCaseRenderer::GlCaseRenderer(gl::Context& context) : context_(context) {}
+GlCaseRenderer::GlCaseRenderer(gl::Context& context) : context_(&context) {}
+GlCaseRenderer::GlCaseRenderer() = default;
 GlCaseRenderer::~GlCaseRenderer() = default;
+
+gl::Context& GlCaseRenderer::gl_context() {
+  if (!context_) throw Error(ExitCode::internal, "the case renderer has no GL context (opened without one)");
+  return *context_;
+}
 
 GlCaseRenderer::ModelEntry& GlCaseRenderer::model_entry(const suite::ModelSpec& model) {
   std::lock_guard<std::mutex> lock(models_mutex_);
@@ -199,8 +205,8 @@ const models::Mesh& GlCaseRenderer::mesh(const suite::ModelSpec& model) { return
 
 RenderPlan GlCaseRenderer::plan(const suite::CaseSpec& spec) {
   RenderPlan p = plan_case(spec, model_entry(spec.model).normals_can_vanish);
-  if (p.backface_silhouettes && p.silhouette_method == scene::SilhouetteMethod::backface_lines) {
-    context_.make_current();
+  if (context_ && p.backface_silhouettes && p.silhouette_method == scene::SilhouetteMethod::backface_lines) {
+    context_->make_current();
     const render::LineWidthLimits limits = render::query_line_width_limits();
     const float requested = float(spec.edges.silhouette_width);
     const float drawn = render::drawn_line_width(requested, limits, spec.samples);
@@ -254,7 +260,7 @@ const render::UserProgram& GlCaseRenderer::user_program(const scene::UserShaderS
                           shader.position_attribute + '\0' + shader.normal_attribute + '\0' + shader.output;
   auto it = user_programs_.find(key);
   if (it == user_programs_.end()) {
-    context_.make_current();
+    gl_context().make_current();
     it = user_programs_.emplace(key, render::UserProgram(shader)).first;
     ++counts_.programs_built;
   }
@@ -263,12 +269,12 @@ const render::UserProgram& GlCaseRenderer::user_program(const scene::UserShaderS
 
 void GlCaseRenderer::prepare(const suite::CaseSpec& spec) {
   if (!spec.shader) return;
-  context_.make_current();
+  gl_context().make_current();
   try {
     shader_warnings_[spec.name] = user_program(*spec.shader).check_bindings(*spec.shader, spec.lighting);
   } catch (const Error&) {
     // A failed compile also reached KHR_debug; the error says it with the user's file:line.
-    (void)context_.take_debug_messages();
+    (void)gl_context().take_debug_messages();
     throw;
   }
 }
@@ -296,7 +302,7 @@ render::RenderTarget& GlCaseRenderer::target(const scene::TargetSpec& spec) {
 }
 
 std::vector<glm::dvec2> GlCaseRenderer::sample_positions(int samples) {
-  context_.make_current();
+  gl_context().make_current();
   if (samples <= 1) return {glm::dvec2(0.5, 0.5)};
   render::RenderTarget probe({4, 4, scene::ColorFormat::rgba8, scene::DepthFormat::none, samples});
   probe.bind_for_drawing();
@@ -311,8 +317,8 @@ std::vector<glm::dvec2> GlCaseRenderer::sample_positions(int samples) {
 }
 
 ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
-  context_.make_current();
-  context_.take_debug_messages();
+  gl_context().make_current();
+  gl_context().take_debug_messages();
   ModelEntry& entry = model_entry(spec.model);
   const RenderPlan plan = plan_case(spec, entry.normals_can_vanish);
   if (!entry.gpu) {
@@ -383,7 +389,7 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   }
   ImageF image = t.read_float();
   check_errors(("rendering case " + spec.name).c_str());
-  for (const gl::DebugMessage& m : context_.take_debug_messages()) {
+  for (const gl::DebugMessage& m : gl_context().take_debug_messages()) {
     if (m.type == "error") throw Error(ExitCode::case_error, "case " + spec.name + ": GL debug error: " + m.text);
     // --gl-debug: everything else is shown, not judged.
     std::fprintf(stderr, "GL debug [%s/%s/%s] case %s: %s\n", m.source.c_str(), m.type.c_str(), m.severity.c_str(),

@@ -85,7 +85,13 @@ models::EdgeSegments case_lines(const suite::CaseSpec& spec, const models::EdgeC
 class GlCaseRenderer {
  public:
   explicit GlCaseRenderer(gl::Context& context);
+  // Without a GL context (check --images, which renders nothing): meshes,
+  // edges, plans (without GL's line width note) and warnings work; render,
+  // sample_positions, prepare and context() throw gooch::Error
+  // (ExitCode::internal: a caller that should have opened a context).
+  GlCaseRenderer();
   ~GlCaseRenderer();
+  bool has_context() const { return context_ != nullptr; }
 
   // Renders one case; throws gooch::Error on any GL error or KHR_debug
   // error message during the render.
@@ -133,7 +139,7 @@ class GlCaseRenderer {
     }
   }
   const Counts& counts() const { return counts_; }
-  gl::Context& context() { return context_; }
+  gl::Context& context() { return gl_context(); }
 
  private:
   struct ModelEntry {
@@ -148,7 +154,8 @@ class GlCaseRenderer {
   const render::UserProgram& user_program(const scene::UserShaderSpec& shader);
   render::RenderTarget& target(const scene::TargetSpec& spec);
 
-  gl::Context& context_;
+  gl::Context& gl_context();
+  gl::Context* context_ = nullptr;
   std::map<std::string, ModelEntry> models_;
   std::map<render::ModelProgramKey, render::Program> programs_;
   std::map<std::string, render::UserProgram> user_programs_;        // key: sources, attribute and output names

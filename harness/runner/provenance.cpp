@@ -57,6 +57,15 @@ Provenance current_provenance(const gl::ContextInfo& info) {
   return p;
 }
 
+Provenance images_provenance(const std::string& images_dir) {
+  Provenance p;
+  p.tool_version = GOOCH_VERSION;
+  p.backend = "none";
+  p.gl_renderer = "images read from " + images_dir + ", rendered elsewhere";
+  p.date = utc_timestamp();
+  return p;
+}
+
 nlohmann::json to_json(const Provenance& p) {
   return {{"tool_version", p.tool_version}, {"backend", p.backend},   {"device", p.device},
           {"gl_renderer", p.gl_renderer},   {"gl_version", p.gl_version}, {"gl_vendor", p.gl_vendor},

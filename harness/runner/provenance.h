@@ -24,6 +24,12 @@ struct Provenance {
 };
 
 Provenance current_provenance(const gl::ContextInfo& info);
+// A run that opens no GL context (check --images judges files another
+// program rendered): the tool version and the date, backend "none", and in
+// place of GL's renderer string where the images came from ("images read
+// from DIR, rendered elsewhere"); no driver, no CPU features (this machine
+// did not render them).
+Provenance images_provenance(const std::string& images_dir);
 nlohmann::json to_json(const Provenance& p);
 
 }  // namespace gooch::runner

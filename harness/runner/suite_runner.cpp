@@ -443,15 +443,20 @@ void prepare_run(const suite::Suite& suite, const std::vector<const suite::CaseS
   if (options.mode == Mode::check) ensure_dir(options.out_dir / "images");
   // A user's shader is compiled and its bindings checked against what GL
   // reports before any case renders: a bad binding is the suite's error
-  // (exit 6, naming its file:line), and nothing is rendered half.
-  for (const suite::CaseSpec* spec : cases) renderer.prepare(*spec);
+  // (exit 6, naming its file:line), and nothing is rendered half. With
+  // --images nothing renders: no program is built (and no GL is needed).
+  if (options.images_dir.empty()) {
+    for (const suite::CaseSpec* spec : cases) renderer.prepare(*spec);
+  }
 }
 
 report::RunResults new_run(const suite::Suite& suite, const RunOptions& options, const Provenance& provenance) {
   report::RunResults run;
   run.suite = suite.name;
   run.tool_version = GOOCH_VERSION;
-  run.renderer = provenance.gl_renderer + " (" + provenance.backend + ", " + provenance.driver + ")";
+  run.renderer = provenance.backend == "none"
+                     ? provenance.gl_renderer + " (no GL context)"
+                     : provenance.gl_renderer + " (" + provenance.backend + ", " + provenance.driver + ")";
   run.renderer_key = provenance.renderer_key;
   run.started_at = utc_timestamp();
   run.shard = std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count);
@@ -537,7 +542,12 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
                              const ReferenceSource& references) {
   const std::vector<const suite::CaseSpec*> selected = run_cases(suite, options);
   prepare_run(suite, selected, renderer, options);
-  const Provenance provenance = current_provenance(renderer.context().info());
+  // check --images opens no GL context (nothing renders): its provenance
+  // says where the images came from instead of naming this machine's GL,
+  // and its renderer key is empty (the images' renderer is not known here),
+  // so the default references judge them.
+  const Provenance provenance = renderer.has_context() ? current_provenance(renderer.context().info())
+                                                       : images_provenance(options.images_dir.string());
   if (options.mode == Mode::bless && options.bless_for_renderer && !options.bless_for_renderer->empty()) {
     const std::string& key = *options.bless_for_renderer;
     if (const std::string why = key_problem(key); !why.empty()) throw Error(ExitCode::usage, "--for-renderer: " + why);

@@ -16,6 +16,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gooch::testing {
@@ -40,6 +41,7 @@ struct GoochOptions {
   // hang fails its test instead of stalling the whole test binary.
   unsigned timeout_seconds = 120;
   bool as_nobody = false;  // drop root first (uid/gid 65534): root reads every file
+  std::vector<std::pair<std::string, std::string>> env;  // set in the child (e.g. GOOCH_NO_GL=1)
 };
 
 inline GoochRun run_gooch(const std::vector<std::string>& args, const GoochOptions& options = {}) {
@@ -54,6 +56,9 @@ inline GoochRun run_gooch(const std::vector<std::string>& args, const GoochOptio
     const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0) _exit(126);
     if (!options.cwd.empty() && chdir(options.cwd.c_str()) != 0) _exit(126);
+    for (const auto& [name, value] : options.env) {
+      if (setenv(name.c_str(), value.c_str(), 1) != 0) _exit(126);
+    }
     if (options.as_nobody && geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) _exit(126);
     if (options.max_file_bytes > 0) {
       rlimit limit{rlim_t(options.max_file_bytes), rlim_t(options.max_file_bytes)};

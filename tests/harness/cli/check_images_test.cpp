@@ -145,6 +145,63 @@ TEST_F(GlCheckImages, BadFolderAndIncrementalAreRefused) {
   EXPECT_EQ(run_gooch({"check", suite, "--images", (dir / "render").string(), "--incremental"}).code, 5);
 }
 
+// check --images opens no GL context where nothing needs GL: with every GL
+// backend made unavailable (GOOCH_NO_GL, harness/gl/context.h), the paper
+// suite's own references, given as images rendered elsewhere, are judged
+// against the references (all 42 exact) and against a truth of --spp N;
+// the report's renderer says where the images came from. What does need GL
+// says no-context (exit 8): a check that renders, and the truth at GL's own
+// sample positions (--spp 0), whose message points at --spp N.
+TEST(CheckImagesWithoutGl, JudgesImagesOnAMachineWithNoGlBackend) {
+  const fs::path dir = fresh_dir("check-images-no-gl");
+  const fs::path paper = fs::path(GOOCH_SOURCE_DIR) / "references" / "paper";
+  const fs::path images = dir / "images";
+  fs::create_directories(images);
+  int copied = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(paper)) {
+    if (e.path().extension() != ".png") continue;
+    fs::copy_file(e.path(), images / e.path().filename());
+    ++copied;
+  }
+  ASSERT_EQ(copied, 42);
+  testing::GoochOptions no_gl;
+  no_gl.env = {{"GOOCH_NO_GL", "1"}};
+
+  const GoochRun judged =
+      run_gooch({"check", paper.string(), "--images", images.string(), "--out", (dir / "refs").string()}, no_gl);
+  EXPECT_EQ(judged.code, 0) << judged.out << judged.err;
+  const std::map<std::string, nlohmann::json> cases = cases_of(dir / "refs");
+  EXPECT_EQ(cases.size(), 42u);
+  for (const auto& [name, c] : cases) {
+    EXPECT_EQ(c["status"], "pass") << name << ": " << c["message"];
+    EXPECT_EQ(c["metrics"]["max_error"], 0.0) << name;
+  }
+  const nlohmann::json results = nlohmann::json::parse(testing::slurp(dir / "refs" / "results.json"));
+  EXPECT_EQ(results["renderer"], "images read from " + images.string() + ", rendered elsewhere (no GL context)")
+      << results["renderer"];
+
+  // The truth at jittered samples needs no GL either (one small case: the truth is traced on the CPU).
+  const GoochRun truth = run_gooch({"check", paper.string(), "--images", images.string(), "--case", "sphere-lambert",
+                                    "--against", "truth", "--spp", "1", "--out", (dir / "truth").string()},
+                                   no_gl);
+  EXPECT_TRUE(truth.code == 0 || truth.code == 1 || truth.code == 2) << truth.code << truth.out << truth.err;
+  const std::map<std::string, nlohmann::json> truth_cases = cases_of(dir / "truth");
+  ASSERT_EQ(truth_cases.size(), 1u);
+  EXPECT_GT(truth_cases.at("sphere-lambert")["metrics"]["rms"].get<double>(), 0.0);  // judged against a traced truth
+
+  // What needs GL says so.
+  const GoochRun rendering =
+      run_gooch({"check", paper.string(), "--case", "sphere-lambert", "--out", (dir / "render").string()}, no_gl);
+  EXPECT_EQ(rendering.code, 8) << rendering.out << rendering.err;
+  EXPECT_NE(rendering.err.find("GOOCH_NO_GL is set"), std::string::npos) << rendering.err;
+  const GoochRun at_gl_samples = run_gooch({"check", paper.string(), "--images", images.string(), "--case",
+                                            "sphere-lambert", "--against", "truth", "--out", (dir / "gl").string()},
+                                           no_gl);
+  EXPECT_EQ(at_gl_samples.code, 8) << at_gl_samples.out << at_gl_samples.err;
+  EXPECT_NE(at_gl_samples.err.find("--spp N needs no GL"), std::string::npos) << at_gl_samples.err;
+  fs::remove_all(dir);
+}
+
 // Straight alpha and float targets end to end: bless writes what GL read
 // back (PNG 8-bit for rgba8, EXR half or float for the float targets) and
 // check reads it back unchanged, for backgrounds opaque, transparent white,
