@@ -18,6 +18,7 @@
 #include "harness/runner/case_renderer.h"
 #include "harness/runner/case_truth.h"
 #include "harness/runner/contact_sheet.h"
+#include "harness/runner/reference_prefetch.h"
 #include "harness/runner/suite_runner.h"
 #include "harness/suite/suite_file.h"
 
@@ -116,6 +117,13 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
       throw Error(ExitCode::input, "--images " + o.images + ": not a folder" + (ec ? ": " + ec.message() : ""));
     }
     run.images_dir = o.images;
+  }
+  // The references are read and decoded ahead on a thread of their own from
+  // here on: creating the GL context keeps one core busy and leaves the
+  // other idle (reference_prefetch.h).
+  std::optional<runner::ReferencePrefetch> prefetch;
+  if (mode == runner::Mode::check && o.against != "truth" && !run.incremental && run.pipeline) {
+    run.prefetch = &prefetch.emplace(runner::run_cases(s, run));
   }
   // GL is needed to render, and for the ground truth at GL's own sample
   // positions (--spp 0). check --images against the references, or against

@@ -146,7 +146,10 @@ ImageFileInfo file_info(const png::PngInfo& header) {
 }  // namespace
 
 ImageF read_image(const std::string& path, ImageFileInfo* info) {
-  const std::string bytes = read_input_file(path, kMaxImageFileBytes, "image");
+  return decode_image(path, read_input_file(path, kMaxImageFileBytes, "image"), info);
+}
+
+ImageF decode_image(const std::string& path, const std::string& bytes, ImageFileInfo* info) {
   if (!png::is_png(bytes)) return image_backend().decode(path, bytes, kMaxImagePixels, info);
   png::PngInfo header;
   ImageF image = png::decode(path, bytes, kMaxImagePixels, &header);
@@ -155,7 +158,10 @@ ImageF read_image(const std::string& path, ImageFileInfo* info) {
 }
 
 ImageFileInfo read_image_info(const std::string& path) {
-  const std::string bytes = read_input_file(path, kMaxImageFileBytes, "image");
+  return decode_image_info(path, read_input_file(path, kMaxImageFileBytes, "image"));
+}
+
+ImageFileInfo decode_image_info(const std::string& path, const std::string& bytes) {
   if (!png::is_png(bytes)) return image_backend().decode_info(path, bytes);
   ImageFileInfo info = file_info(png::read_info(path, bytes));
   // libspng refuses a zero width or height in IHDR itself; kept for the contract.

@@ -90,6 +90,12 @@ ImageF read_image(const std::string& path, ImageFileInfo* info = nullptr);
 // gooch::Error(ExitCode::input) naming the file for one that cannot be read
 // or whose header is damaged or declares no pixel.
 ImageFileInfo read_image_info(const std::string& path);
+// read_image and read_image_info on a file's bytes already read (by
+// read_input_file): `path` names the file in messages. A check reads each
+// reference once and decodes, sizes and copies it from the same bytes
+// (harness/runner/reference_prefetch.h).
+ImageF decode_image(const std::string& path, const std::string& bytes, ImageFileInfo* info = nullptr);
+ImageFileInfo decode_image_info(const std::string& path, const std::string& bytes);
 // The string metadata of a file (e.g. "gooch:colour").
 std::map<std::string, std::string> read_image_metadata(const std::string& path);
 

@@ -4,9 +4,12 @@
 #include <chrono>
 #include <ctime>
 #include <fstream>
+#include <condition_variable>
+#include <deque>
 #include <future>
 #include <map>
 #include <optional>
+#include <thread>
 
 #include "harness/compare/flip.h"
 #include "harness/compare/image_compare.h"
@@ -23,6 +26,7 @@
 #include "harness/runner/case_hash.h"
 #include "harness/runner/case_truth.h"
 #include "harness/runner/provenance.h"
+#include "harness/runner/reference_prefetch.h"
 #include "harness/runner/renderer_key.h"
 #include "harness/suite/suite_file.h"
 
@@ -53,9 +57,7 @@ WriteOptions report_png() {
 // when it differs from the case's, the comparison's size mismatch (a 261 KB
 // PNG can declare 16384x16384, which would be decoded first otherwise).
 // nullopt when the sizes agree.
-std::optional<compare::CompareResults> header_size_mismatch(const suite::CaseSpec& spec) {
-  const profile::Scope timed(profile::Stage::reference_decode);  // the header only
-  const ImageFileInfo h = read_image_info(spec.reference.string());
+std::optional<compare::CompareResults> header_size_mismatch(const suite::CaseSpec& spec, const ImageFileInfo& h) {
   if (h.width == spec.width && h.height == spec.height) return std::nullopt;
   compare::CompareResults r;
   r.width = spec.width;
@@ -65,21 +67,29 @@ std::optional<compare::CompareResults> header_size_mismatch(const suite::CaseSpe
               std::to_string(h.width) + "x" + std::to_string(h.height) + " (from its header; not decoded)";
   return r;
 }
+std::optional<compare::CompareResults> header_size_mismatch(const suite::CaseSpec& spec) {
+  const profile::Scope timed(profile::Stage::reference_decode);  // the header only
+  return header_size_mismatch(spec, read_image_info(spec.reference.string()));
+}
 
 // Compares one rendered case against its expected image and writes the
 // images the report shows, into `batch` (durable when run_suite commits it,
 // before it returns). Runs on the worker thread; what it throws becomes the
 // case's result in as_case_result.
-void check_case(const suite::CaseSpec& spec, const ImageF& actual, const ReferenceSource& references,
-                const RunOptions& options, DurableBatch* batch, report::CaseResult& result) {
+// `stored`: the case's stored reference, read once (reference_prefetch.h);
+// null against the truth, whose image `references` makes.
+void check_case(const suite::CaseSpec& spec, const ImageF& actual, StoredReference* stored,
+                const ReferenceSource& references, const RunOptions& options, DurableBatch* batch,
+                report::CaseResult& result) {
   const profile::Scope timed(profile::Stage::compare);  // what no inner stage (decode, encode, write) takes
   const fs::path images = options.out_dir / "images";
   const std::string stem = file_stem(spec.name);
   ImageF expected;
   std::string label;
-  if (!options.against_truth && input_exists(spec.reference)) {
+  if (stored && stored->exists) {
     // The stored reference (the truth is made at the case's size).
-    if (auto mismatch = header_size_mismatch(spec)) {
+    complete(*stored, spec);
+    if (auto mismatch = header_size_mismatch(spec, stored->info)) {
       std::string why;
       result.status = report::to_status(compare::judge(*mismatch, spec.tolerance, &why));
       result.message = why;
@@ -89,7 +99,12 @@ void check_case(const suite::CaseSpec& spec, const ImageF& actual, const Referen
       return;
     }
   }
-  if (!references(spec, expected, label)) {
+  const bool found = stored ? stored->exists : references(spec, expected, label);
+  if (stored) {
+    label = spec.reference.string();
+    expected = std::move(stored->image);
+  }
+  if (!found) {
     result.status = Status::missing_reference;
     result.message = "no reference image: " + label + " (run gooch bless to create it)";
     write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
@@ -110,7 +125,9 @@ void check_case(const suite::CaseSpec& spec, const ImageF& actual, const Referen
   // The reference is shown for every case: copy it (no re-encode) when it
   // is a file, else encode it.
   const fs::path ref_copy = images / (stem + ".reference.png");
-  if (label == spec.reference.string() && spec.reference.extension() == ".png") {
+  if (stored && spec.reference.extension() == ".png") {
+    write_file_atomically(ref_copy, stored->bytes, batch);  // the bytes compared, read once
+  } else if (label == spec.reference.string() && spec.reference.extension() == ".png") {
     write_file_atomically(ref_copy, read_input_file(spec.reference, kMaxImageFileBytes, "reference image"), batch);
   } else {
     write_image(ref_copy.string(), expected, report_png(), batch);
@@ -354,41 +371,99 @@ class IncrementalState {
   std::map<std::string, std::pair<std::string, std::string>> hashes_;  // case -> {inputs, reference}
 };
 
-// Cases in order, each one's finishing (compare, bless or write) on a
-// worker thread while the next one renders; results reach the console and
-// the run in case order.
+// Cases in order, each one's finishing (compare, bless or write) on one
+// worker thread while the main thread renders the next ones; results reach
+// the console and the run in case order. At most kPipelineDepth rendered
+// cases wait for or are in their finishing (each holds its image): one, so
+// that a write that fails (exit 7) ends the run before any later case is
+// finished (bless must not rewrite a reference after one did not fit; the
+// full-disk tests hold it to that). Without a worker
+// (RunOptions::pipeline false) every job runs on the calling thread at once:
+// the sequential runner the pipelined one is tested against.
 class CasePipeline {
  public:
-  CasePipeline(std::FILE* console, int cases, report::RunResults& run) : console_(console, cases), run_(run) {}
-  ~CasePipeline() = default;  // a pending job is waited for (std::async's future)
+  static constexpr std::size_t kPipelineDepth = 1;
+
+  CasePipeline(std::FILE* console, int cases, report::RunResults& run, bool worker)
+      : console_(console, cases), run_(run) {
+    if (worker) worker_.emplace([this](std::stop_token stop) { work(stop); });
+  }
+  // A job not started yet is dropped (the run ends with an exception: a
+  // case after a failed write is not finished); the one running is waited
+  // for; then the worker stops.
+  ~CasePipeline() {
+    if (!worker_) return;
+    {
+      const std::lock_guard lock(mutex_);
+      jobs_.clear();
+      closing_ = true;
+    }
+    queued_.notify_all();
+    worker_->join();
+  }
 
   void start(const std::string& case_id) { console_.start(case_id); }
   // A result known now (unchanged, or an error before finishing).
   void done(report::CaseResult result) {
     drain();
-    console_.finish(result);
-    run_.cases.push_back(std::move(result));
+    report(std::move(result));
   }
-  // A result that `job` finishes on the worker, after the pending one.
+  // A result that `job` finishes on the worker, after the ones queued.
   void finish_on_worker(std::function<report::CaseResult()> job) {
-    drain();
-    pending_ = std::async(std::launch::async, std::move(job));
+    if (!worker_) {
+      report(job());
+      return;
+    }
+    while (pending_.size() >= kPipelineDepth) report_first();
+    std::packaged_task<report::CaseResult()> task(std::move(job));
+    pending_.push_back(task.get_future());
+    {
+      const std::lock_guard lock(mutex_);
+      jobs_.push_back(std::move(task));
+    }
+    queued_.notify_one();
   }
-  // Waits for the pending result; what its job threw is thrown here.
+  // Waits for every pending result; what a job threw is thrown here.
   void drain() {
-    if (!pending_.valid()) return;
-    report::CaseResult r = [&] {
-      const profile::Scope waiting(profile::Stage::wait);
-      return pending_.get();
-    }();
-    console_.finish(r);
-    run_.cases.push_back(std::move(r));
+    while (!pending_.empty()) report_first();
   }
 
  private:
+  void report(report::CaseResult r) {
+    console_.finish(r);
+    run_.cases.push_back(std::move(r));
+  }
+  void report_first() {
+    std::future<report::CaseResult> first = std::move(pending_.front());
+    pending_.pop_front();
+    report::CaseResult r = [&] {
+      const profile::Scope waiting(profile::Stage::wait);
+      return first.get();
+    }();
+    report(std::move(r));
+  }
+  void work(std::stop_token) {
+    for (;;) {
+      std::packaged_task<report::CaseResult()> task;
+      {
+        std::unique_lock lock(mutex_);
+        queued_.wait(lock, [&] { return closing_ || !jobs_.empty(); });
+        if (jobs_.empty()) return;  // closing, nothing left
+        task = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      task();  // what the job throws goes to its future
+    }
+  }
+
   report::ConsoleProgress console_;
   report::RunResults& run_;
-  std::future<report::CaseResult> pending_;
+  std::deque<std::future<report::CaseResult>> pending_;  // the main thread's, in case order
+  std::mutex mutex_;
+  std::condition_variable queued_;
+  std::deque<std::packaged_task<report::CaseResult()>> jobs_;  // guarded by mutex_
+  bool closing_ = false;                                       // guarded by mutex_
+  std::optional<std::jthread> worker_;                         // last: stopped first
 };
 
 // What one run shares with the jobs that finish its cases.
@@ -398,6 +473,7 @@ struct RunShared {
   const ReferenceSource& references;
   const Provenance& provenance;
   DurableBatch& report_images;
+  ReferencePrefetch* prefetch;  // the stored references read ahead, or null: read when compared
 };
 
 // The job that finishes a rendered case in the run's mode, on the worker.
@@ -408,7 +484,14 @@ std::function<report::CaseResult()> finishing_job(const RunShared& run, const su
     const profile::CaseScope worker_case(case_index);
     return as_case_result(result, &report::CaseResult::compare_ms, [&](report::CaseResult& r) {
       switch (run.options.mode) {
-        case Mode::check: check_case(spec, image, run.references, run.options, &run.report_images, r); break;
+        case Mode::check: {
+          std::optional<StoredReference> stored;
+          if (!run.options.against_truth) {
+            stored = run.prefetch ? run.prefetch->take(std::size_t(case_index), spec) : read_stored_reference(spec);
+          }
+          check_case(spec, image, stored ? &*stored : nullptr, run.references, run.options, &run.report_images, r);
+          break;
+        }
         case Mode::bless: bless_case(run.suite, spec, bless_target, image, run.options, run.provenance, r); break;
         case Mode::render: write_render(spec, image, run.options, r); break;
       }
@@ -569,9 +652,23 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   // each 16 as it writes them, and the rest are committed after the last
   // case, before run_suite returns and anything says the report exists.
   DurableBatch report_images;
-  const RunShared shared{suite, options, references, provenance, report_images};
+  // check's stored references are read ahead on their own thread (started
+  // by the caller before the GL context where it can: options.prefetch, for
+  // the cases as selected, before the renderer's key chose a keyed baseline
+  // for some: take() reads those itself), except where a case may need none
+  // (--incremental) or in the sequential runner.
+  std::optional<ReferencePrefetch> own_prefetch;
+  ReferencePrefetch* prefetch = nullptr;
+  if (options.mode == Mode::check && !options.against_truth && options.pipeline) {
+    if (options.prefetch && options.prefetch->covers(selected)) {
+      prefetch = options.prefetch;
+    } else if (!options.incremental) {
+      prefetch = &own_prefetch.emplace(cases);
+    }
+  }
+  const RunShared shared{suite, options, references, provenance, report_images, prefetch};
   {
-    CasePipeline pipeline(options.console, int(cases.size()), run);
+    CasePipeline pipeline(options.console, int(cases.size()), run, options.pipeline);
     for (std::size_t index = 0; index < cases.size(); ++index) {
       const suite::CaseSpec& spec = *cases[index];
       const int case_index = int(index);

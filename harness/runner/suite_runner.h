@@ -3,8 +3,9 @@
 // case with its reference and writes the reports, `bless` rewrites the
 // references of new and failing cases (all with --all), atomically, with a
 // provenance file beside each. One process, one GL context, for the whole
-// suite; the comparison and file writes of one case run on a worker thread
-// while GL renders the next.
+// suite; the comparison and file writes of each case run on a worker thread
+// while GL renders the next, and check's references are read and decoded
+// ahead on another (RunOptions::pipeline).
 //
 // Baselines per renderer (renderer_key.h): check judges each case against
 // the most specific baseline kept for the running renderer's key, with the
@@ -31,6 +32,8 @@
 #include "harness/suite/case_spec.h"
 
 namespace gooch::runner {
+
+class ReferencePrefetch;
 
 enum class Mode { render, check, bless };
 
@@ -65,6 +68,15 @@ struct RunOptions {
   // image is that case's error (exit 4), the other cases are judged.
   std::filesystem::path images_dir;
   RenderFormat render_format = RenderFormat::automatic;  // render: the files written
+  // Each case's finishing (compare, bless or write) on a worker thread while
+  // the next cases render, and check's stored references read ahead on
+  // another (reference_prefetch.h). false: everything on the calling
+  // thread, case by case, with the same results (tested).
+  bool pipeline = true;
+  // check: the references of run_cases(suite, options), already being read
+  // (the CLI starts it before the GL context); null, or another list of
+  // cases: run_suite reads them ahead itself (not with --incremental).
+  ReferencePrefetch* prefetch = nullptr;
   std::FILE* console = stdout;
   // check --against truth: the truth's region map of a case
   // (render_case_regions, case_truth.h), for the failure message to say
@@ -72,9 +84,10 @@ struct RunOptions {
   std::function<ImageF(const suite::CaseSpec&)> regions;
 };
 
-// Where a check's expected image comes from: the stored reference file by
-// default, or e.g. the ground-truth renderer (--against truth).
-// Returns false when there is none (missing reference).
+// Where a check --against truth gets its expected image (the ground-truth
+// renderer); without against_truth a check compares with each case's stored
+// reference file, read once (reference_prefetch.h), and `references` is
+// not called. Returns false when there is none (missing reference).
 using ReferenceSource = std::function<bool(const suite::CaseSpec&, ImageF& out, std::string& label)>;
 ReferenceSource stored_references();
 

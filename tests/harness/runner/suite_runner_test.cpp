@@ -5,14 +5,19 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "harness/image_io/image_io.h"
 #include "harness/report/json_results.h"
 #include "harness/runner/case_hash.h"
+#include "harness/runner/reference_prefetch.h"
 #include "harness/runner/renderer_key.h"
 #include "harness/runner/suite_runner.h"
 #include "harness/suite/suite_file.h"
@@ -309,6 +314,165 @@ TEST_F(GlSuiteRunner, IncrementalSkipsExactlyTheUnchangedCases) {
   EXPECT_EQ(r["sphere-lambert"], Status::missing_reference);
   EXPECT_EQ(r["cube-gooch"], Status::fail);
   EXPECT_EQ(r["sphere-gooch"], Status::unchanged);
+}
+
+// The pipelined runner (finishing on a worker, references read ahead,
+// whether the caller started reading them or run_suite did, with a budget
+// that holds one reference at a time) gives what the sequential one gives:
+// every case's status, message, metrics and images, and the same report
+// files byte for byte. The suite has a case of each outcome.
+TEST_F(GlSuiteRunner, PipelinedRunnerGivesTheSameResultsAsTheSequentialOne) {
+  suite::Suite s = write_suite(0.4);
+  std::ofstream(dir / "suite" / "suite.toml", std::ios::app)
+      << "[[case]]\nname = \"cube-lambert\"\nmodel = { procedural = \"cube\", tessellation = 1 }\n"
+      << "lighting = { model = \"lambert\" }\n"
+      << "[[case]]\nname = \"sphere-tone\"\nmodel = { procedural = \"sphere\", tessellation = 2 }\n"
+      << "lighting = { model = \"tone\" }\n"
+      << "[[case]]\nname = \"sphere-phong\"\nmodel = { procedural = \"sphere\", tessellation = 2 }\n"
+      << "lighting = { model = \"phong\" }\n";
+  s = suite::load_suite(dir / "suite");
+  ASSERT_EQ(run(s, Mode::bless, dir / "bless").worst(), Status::pass);
+  s = write_suite(0.9);  // the gooch cases now fail
+  std::ofstream(dir / "suite" / "suite.toml", std::ios::app)
+      << "[[case]]\nname = \"cube-lambert\"\nmodel = { procedural = \"cube\", tessellation = 1 }\n"
+      << "lighting = { model = \"lambert\" }\n"
+      << "[[case]]\nname = \"sphere-tone\"\nmodel = { procedural = \"sphere\", tessellation = 2 }\n"
+      << "lighting = { model = \"tone\" }\n"
+      << "[[case]]\nname = \"sphere-phong\"\nmodel = { procedural = \"sphere\", tessellation = 2 }\n"
+      << "lighting = { model = \"phong\" }\n";
+  s = suite::load_suite(dir / "suite");
+  fs::remove(dir / "suite" / "sphere-lambert.png");                                  // missing
+  write_image((dir / "suite" / "cube-lambert.png").string(), ImageF(20, 40, 4, 0.5f));  // another size
+  std::ofstream(dir / "suite" / "sphere-tone.png") << "not a PNG";                    // unreadable: error
+
+  struct Way {
+    std::string name;
+    bool pipeline;
+    int prefetch;  // 0: none given; 1: started by the caller; 2: started by the caller, budget of one
+  };
+  const std::vector<Way> ways{{"sequential", false, 0}, {"pipelined", true, 0}, {"prefetched", true, 1},
+                              {"one-at-a-time", true, 2}};
+  std::vector<report::RunResults> results;
+  for (const Way& w : ways) {
+    GlCaseRenderer renderer(*context);
+    RunOptions o;
+    o.mode = Mode::check;
+    o.out_dir = dir / w.name;
+    o.pipeline = w.pipeline;
+    o.console = std::tmpfile();
+    std::optional<ReferencePrefetch> prefetch;
+    if (w.prefetch) prefetch.emplace(run_cases(s, o), w.prefetch == 2 ? std::size_t(1) : std::size_t(64) << 20);
+    if (prefetch) o.prefetch = &*prefetch;
+    results.push_back(run_suite(s, renderer, o));
+    std::fclose(o.console);
+    write_reports(results.back(), o.out_dir);
+  }
+  const std::map<std::string, Status> expected{{"sphere-lambert", Status::missing_reference},
+                                               {"sphere-gooch", Status::fail},
+                                               {"cube-gooch", Status::fail},
+                                               {"cube-lambert", Status::fail},
+                                               {"sphere-tone", Status::error},
+                                               {"sphere-phong", Status::pass}};
+  const report::RunResults& sequential = results[0];
+  ASSERT_EQ(sequential.cases.size(), expected.size());
+  for (const auto& c : sequential.cases) EXPECT_EQ(c.status, expected.at(c.name)) << c.name << ": " << c.message;
+  // What results.json says of each case, less the times.
+  const auto without_times = [](const fs::path& file) {
+    nlohmann::json j = nlohmann::json::parse(slurp(file));
+    nlohmann::json cases = nlohmann::json::array();
+    for (nlohmann::json c : j.at("cases")) {
+      for (const char* k : {"render_ms", "compare_ms", "profile"}) c.erase(k);
+      cases.push_back(c);
+    }
+    return cases;
+  };
+  const nlohmann::json sequential_json = without_times(dir / "sequential" / "results.json");
+  ASSERT_EQ(sequential_json.size(), expected.size());
+  const auto images = [](const fs::path& folder) {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::directory_iterator(folder)) files[e.path().filename().string()] = slurp(e.path());
+    return files;
+  };
+  const std::map<std::string, std::string> sequential_images = images(dir / "sequential" / "images");
+  EXPECT_TRUE(sequential_images.count("sphere-gooch.diff.png"));
+  EXPECT_TRUE(sequential_images.count("sphere-phong.reference.png"));
+  for (std::size_t w = 1; w < ways.size(); ++w) {
+    SCOPED_TRACE(ways[w].name);
+    const report::RunResults& r = results[w];
+    ASSERT_EQ(r.cases.size(), sequential.cases.size());
+    for (std::size_t i = 0; i < r.cases.size(); ++i) {
+      const report::CaseResult &a = r.cases[i], &b = sequential.cases[i];
+      EXPECT_EQ(a.name, b.name);
+      EXPECT_EQ(a.status, b.status) << a.name;
+      EXPECT_EQ(a.message, b.message) << a.name;
+      ASSERT_EQ(a.metrics.has_value(), b.metrics.has_value()) << a.name;
+      if (a.metrics) {
+        EXPECT_EQ(a.metrics->rms, b.metrics->rms) << a.name;
+        EXPECT_EQ(a.metrics->max_error, b.metrics->max_error) << a.name;
+        EXPECT_EQ(a.metrics->count_fail, b.metrics->count_fail) << a.name;
+        EXPECT_EQ(a.metrics->size_mismatch, b.metrics->size_mismatch) << a.name;
+      }
+      EXPECT_EQ(a.images, b.images) << a.name;
+    }
+    EXPECT_EQ(without_times(dir / ways[w].name / "results.json"), sequential_json);
+    EXPECT_EQ(images(dir / ways[w].name / "images"), sequential_images);
+  }
+}
+
+// The read-ahead on its own: references come out as read_stored_reference
+// reads them, a skipped one is dropped, a damaged one's error comes out of
+// take(), and a budget smaller than one reference still reads them all, one at a time.
+TEST(ReferencePrefetch, TakesInOrderDropsSkippedOnesAndKeepsErrorsForTheirCase) {
+  const fs::path d = fs::temp_directory_path() / ("gooch-prefetch-" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::vector<suite::CaseSpec> specs(7);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    specs[i].name = "c" + std::to_string(i);
+    specs[i].width = 8;
+    specs[i].height = 8;
+    specs[i].reference = d / (specs[i].name + ".png");
+    write_image(specs[i].reference.string(), ImageF(8, i == 3 ? 4 : 8, 4, float(i) / 10.0f));
+  }
+  fs::remove(specs[2].reference);                      // missing
+  std::ofstream(specs[4].reference) << "\x89PNG\r\n\x1a\n damaged";  // a PNG's signature, then damage
+  std::vector<const suite::CaseSpec*> cases;
+  for (const auto& c : specs) cases.push_back(&c);
+  for (const std::size_t budget : {std::size_t(1), std::size_t(64) << 20}) {
+    SCOPED_TRACE(budget);
+    ReferencePrefetch prefetch(cases, budget);
+    EXPECT_TRUE(prefetch.covers(cases));
+    const StoredReference r0 = prefetch.take(0, specs[0]);
+    EXPECT_TRUE(r0.exists);
+    EXPECT_EQ(r0.bytes, slurp(specs[0].reference));
+    ASSERT_EQ(r0.image.width, 8);
+    EXPECT_EQ(r0.image.at(1, 1, 0), 0.0f);
+    // Case 1 is skipped (as an unchanged case is): taking 2 drops it.
+    const StoredReference r2 = prefetch.take(2, specs[2]);
+    EXPECT_FALSE(r2.exists);
+    const StoredReference r3 = prefetch.take(3, specs[3]);  // another size: the header, no pixels
+    EXPECT_TRUE(r3.header_read);
+    EXPECT_EQ(r3.info.height, 4);
+    EXPECT_TRUE(r3.image.empty());
+    try {
+      prefetch.take(4, specs[4]);
+      ADD_FAILURE() << "a damaged reference was taken";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("c4.png"), std::string::npos) << e.what();
+    }
+    const StoredReference r5 = prefetch.take(5, specs[5]);
+    ASSERT_FALSE(r5.image.empty());
+    EXPECT_FLOAT_EQ(r5.image.at(0, 0, 0), std::round(0.5f * 255.0f) / 255.0f);
+    // The run judges case 6 against another file (a keyed baseline): that one is read.
+    suite::CaseSpec keyed = specs[6];
+    keyed.reference = specs[5].reference;
+    EXPECT_EQ(prefetch.take(6, keyed).bytes, slurp(specs[5].reference));
+    EXPECT_THROW(prefetch.take(1, specs[1]), Error);  // behind what was taken
+  }
+  {
+    ReferencePrefetch unused(cases, 1);  // destroyed with everything untaken: stops and joins
+  }
+  fs::remove_all(d);
 }
 
 // An interrupted bless (the writer killed mid-write) leaves the old reference intact.
