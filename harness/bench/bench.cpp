@@ -104,7 +104,12 @@ class FloorRenderer {
       : constant_({"bench_constant", render::compose_shader("harness/render/shaders/surface.vert"), "",
                    render::compose_shader("harness/bench/constant.frag")}) {}
 
-  // One frame of the constant-colour floor: the case's geometry and target, one colour.
+  // One frame of the constant-colour floor: the case's geometry and target,
+  // one colour, in as many surface passes as the case draws with the same
+  // depth test and blend: a model with a highlight pass (SIG98 section 6's
+  // two-light approximation, lighting_binding.h draw_model) is compared with
+  // a floor that also draws the mesh a second time, blended, so its cost is
+  // the shading's and not the second pass's.
   std::function<void()> constant_frame(const suite::CaseSpec& spec, const models::Mesh& mesh) {
     const render::GpuMesh& gpu = upload(spec.model, mesh);
     render::RenderTarget& t = target(spec);
@@ -113,11 +118,26 @@ class FloorRenderer {
     frame.model = view.model;
     frame.camera = view.camera;
     frame.light_direction = view.light;
-    return [this, &gpu, &t, spec, frame] {
+    const bool second_pass = runner::plan_case(spec).highlight_pass;
+    return [this, &gpu, &t, spec, frame, second_pass] {
       clear(t, spec);
       constant_.use();
       constant_.set("u_color", glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
       render::draw_surface(constant_, gpu, frame);
+      if (second_pass) {
+        // As draw_model's highlight pass: same depths, no depth writes, blended.
+        constant_.set("u_color", glm::vec4(0.25f, 0.25f, 0.25f, 1.0f));
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(frame.camera.reversed_depth ? GL_GEQUAL : GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE_MINUS_DST_COLOR, GL_ONE);
+        gpu.draw();
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+        glDepthFunc(frame.camera.reversed_depth ? GL_GREATER : GL_LESS);
+      }
       const ImageF image = t.read_float();
       check_errors("constant-colour floor frame");
     };

@@ -14,7 +14,9 @@
 //   readback, which waits for the GPU), median and minimum of `repeat` runs
 //   after one warm-up run (shader compiles and target allocation stay out);
 // - two floors measured the same way on the same target spec: the same mesh
-//   drawn with a constant-colour shader (harness/bench/constant.frag), and a
+//   drawn with a constant-colour shader (harness/bench/constant.frag) in as
+//   many surface passes as the case draws, with the same depth test and
+//   blend (two for the two-light approximation's highlight pass), and a
 //   frame that only clears and reads back;
 // - its error against the ground truth (harness/runner/case_truth.h) of the
 //   case at that resolution: RMS, maximum and mean FLIP. The truth is computed
