@@ -79,6 +79,11 @@ std::vector<std::uint32_t> weld_by_position(const std::vector<glm::vec3>& positi
       hi[std::size_t(a)] = std::max(hi[std::size_t(a)], cell_of(double(p[a])) + 1);
     }
   }
+  for (int a = 0; a < 3; ++a) {
+    // No finite position at all (a PLY body of NaNs, read before validation:
+    // fuzz_mesh_import): an empty range, not max - min.
+    if (lo[std::size_t(a)] > hi[std::size_t(a)]) lo[std::size_t(a)] = hi[std::size_t(a)] = 0;
+  }
   std::array<int, 3> bits{};
   for (int a = 0; a < 3; ++a) {
     bits[std::size_t(a)] = int(std::bit_width(std::uint64_t(hi[std::size_t(a)] - lo[std::size_t(a)])));

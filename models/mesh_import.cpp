@@ -11,11 +11,13 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "harness/core/error.h"
 #include "harness/core/files.h"
+#include "models/ply_reader.h"
 
 namespace gooch::models {
 
@@ -311,34 +313,14 @@ std::string ply_body_mismatch(std::string_view bytes, std::string* canonical, st
 }
 
 namespace {
-constexpr const char* kCapWhy = " (models/mesh.h: about 11 GB to render and compare at the cap)";
-}  // namespace
 
-Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options, ImportReport* report) {
-  const std::string name = file.string();
-  // The whole file first, through the one checked reader (a regular file of
-  // at most kMaxMeshFileBytes: a 2 GB sparse OBJ is refused before a byte of
-  // it is parsed); assimp then reads these bytes, never the path.
-  auto bytes = std::make_shared<const std::string>(read_input_file(file, kMaxMeshFileBytes, "mesh file"));
-  const std::string extension = file.extension().string();
-  if (extension == ".ply" || extension == ".PLY") {
-    // The counts of the header against the body, before assimp trusts them.
-    std::string canonical;
-    std::uint64_t declared_faces = 0;
-    const std::string why = ply_body_mismatch(*bytes, &canonical, &declared_faces);
-    // The triangle cap from the header's face count (a face is at least one
-    // triangle), before the body is looked at: a file over the cap is exit 9
-    // whether or not its body holds the faces, and assimp never parses (or
-    // allocates for) the 16 million faces or more it declares.
-    if (declared_faces > options.max_triangles) {
-      throw Error(ExitCode::unsupported, name + ": " + std::to_string(declared_faces) +
-                                             " faces declared by its PLY header, above the cap of " +
-                                             std::to_string(options.max_triangles) + " triangles" + kCapWhy);
-    }
-    if (!why.empty()) throw Error(ExitCode::input, name + ": " + why);
-    // assimp reads the header as checked here, and nothing else of it.
-    if (!canonical.empty()) bytes = std::make_shared<const std::string>(std::move(canonical));
-  }
+constexpr const char* kCapWhy = " (models/mesh.h: about 11 GB to render and compare at the cap)";
+
+// The file through assimp: every format, flattened to one mesh with the
+// file's normals where every part has them.
+Mesh import_with_assimp(const std::string& name, const std::string& extension,
+                        const std::shared_ptr<const std::string>& bytes, const ImportOptions& options,
+                        bool& all_have_normals, std::size_t& source_meshes) {
   Assimp::Importer importer;
   auto* io = new CheckedIOSystem(name, bytes);
   importer.SetIOHandler(io);  // the importer owns it
@@ -413,8 +395,8 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
   refuse_over_caps(*scene, true);
   Mesh mesh;
   mesh.name = name;
-  bool all_have_normals = true;
-  std::size_t source_meshes = 0;
+  all_have_normals = true;
+  source_meshes = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* in = scene->mMeshes[m];
     if (!(in->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
@@ -433,10 +415,64 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
       for (unsigned k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
     }
   }
+  return mesh;
+}
+
+}  // namespace
+
+Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options, ImportReport* report) {
+  const std::string name = file.string();
+  // The whole file first, through the one checked reader (a regular file of
+  // at most kMaxMeshFileBytes: a 2 GB sparse OBJ is refused before a byte of
+  // it is parsed); assimp then reads these bytes, never the path.
+  auto bytes = std::make_shared<const std::string>(read_input_file(file, kMaxMeshFileBytes, "mesh file"));
+  const std::string extension = file.extension().string();
+  const bool ply_file = extension == ".ply" || extension == ".PLY";
+  if (ply_file) {
+    // The counts of the header against the body, before anything trusts them.
+    std::uint64_t declared_faces = 0;
+    const std::string why = ply_body_mismatch(*bytes, nullptr, &declared_faces);
+    // The triangle cap from the header's face count (a face is at least one
+    // triangle), before the body is looked at: a file over the cap is exit 9
+    // whether or not its body holds the faces, and neither reader parses (or
+    // allocates for) the 16 million faces or more it declares.
+    if (declared_faces > options.max_triangles) {
+      throw Error(ExitCode::unsupported, name + ": " + std::to_string(declared_faces) +
+                                             " faces declared by its PLY header, above the cap of " +
+                                             std::to_string(options.max_triangles) + " triangles" + kCapWhy);
+    }
+    if (!why.empty()) throw Error(ExitCode::input, name + ": " + why);
+  }
+  ImportReport r;
+  bool all_have_normals = true;
+  Mesh mesh;
+  std::optional<PlyTriangles> ply;
+  if (!options.assimp_only && ply_file) ply = read_ply_triangles(*bytes, name, options.max_triangles, options.max_vertices);
+  if (ply) {
+    // The cap on vertices, counted as assimp's would be (used, duplicates joined).
+    if (ply->mesh.positions.size() > options.max_vertices) {
+      throw Error(ExitCode::unsupported, name + ": " + std::to_string(ply->faces) + " triangles and " +
+                                             std::to_string(ply->mesh.positions.size()) +
+                                             " vertices after import, above the caps of " +
+                                             std::to_string(options.max_triangles) + " triangles and " +
+                                             std::to_string(options.max_vertices) + " vertices" + kCapWhy);
+    }
+    mesh = std::move(ply->mesh);
+    all_have_normals = ply->has_normals;
+    if (!all_have_normals) mesh.normals.assign(mesh.positions.size(), glm::vec3(0.0f));
+    r.read_by_assimp = false;
+    r.source_meshes = 1;
+  } else {
+    if (ply_file) {
+      // assimp reads the header as checked, and nothing else of it.
+      std::string canonical;
+      (void)ply_body_mismatch(*bytes, &canonical);
+      if (!canonical.empty()) bytes = std::make_shared<const std::string>(std::move(canonical));
+    }
+    mesh = import_with_assimp(name, extension, bytes, options, all_have_normals, r.source_meshes);
+  }
   validate_mesh(mesh);
 
-  ImportReport r;
-  r.source_meshes = source_meshes;
   r.degenerate_triangles_dropped = drop_degenerate_triangles(mesh);
   if (mesh.indices.empty()) {
     throw Error(ExitCode::input, name + ": every one of the file's triangles has zero area");

@@ -32,9 +32,14 @@ struct ImportOptions {
   // with less memory. Above them: ExitCode::unsupported.
   std::size_t max_triangles = kMaxMeshTriangles;
   std::size_t max_vertices = kMaxMeshVertices;
+  // Binary triangle PLYs are read by models/ply_reader.h, not assimp (the
+  // same mesh, bit for bit; the import of a 5.1M-triangle file 4-10x
+  // faster); true sends every file through assimp (the tests compare them).
+  bool assimp_only = false;
 };
 
 struct ImportReport {
+  bool read_by_assimp = true;  // false: models/ply_reader.h read it
   std::size_t source_meshes = 0;
   std::size_t degenerate_triangles_dropped = 0;
   std::size_t vertices_welded = 0;

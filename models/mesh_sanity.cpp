@@ -4,7 +4,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <sstream>
+
+#include "models/mesh_adjacency.h"
 
 namespace gooch::models {
 
@@ -36,17 +39,10 @@ MeshSanity check_mesh_sanity(const Mesh& mesh) {
   const glm::vec3 extent = bounds.max - bounds.min;
   const float tolerance = 1e-6f * std::max({extent.x, extent.y, extent.z, 1e-30f});
   const std::vector<std::uint32_t> cls = position_classes(mesh.positions, tolerance);
-  struct EdgeUse {
-    std::uint32_t a, b;  // a < b
-    int direction;       // +1 when the face runs a -> b
-  };
-  struct FaceKey {
-    std::array<std::uint32_t, 3> sorted;
-    bool odd;  // the face's corner order is an odd permutation of `sorted`
-  };
-  std::vector<EdgeUse> edges;
-  std::vector<FaceKey> faces;
-  edges.reserve(mesh.indices.size());
+  // Faces over position classes; the edges and repeated faces are counted
+  // with the linear bucketing of models/mesh_adjacency.h (two std::sorts of
+  // 15M edge uses and 5M faces took 2.4-4.9 s of a 5.1M-triangle import).
+  std::vector<std::array<std::uint32_t, 3>> faces;
   faces.reserve(mesh.triangle_count());
   const bool have_normals = mesh.normals.size() == mesh.positions.size();
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
@@ -56,17 +52,7 @@ MeshSanity check_mesh_sanity(const Mesh& mesh) {
     ++s.triangles;
     const glm::dvec3 p0(mesh.positions[c[0]]), p1(mesh.positions[c[1]]), p2(mesh.positions[c[2]]);
     s.signed_volume += glm::dot(p0, glm::cross(p1, p2)) / 6.0;
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = c[std::size_t(k)], b = c[std::size_t((k + 1) % 3)];
-      edges.push_back(a < b ? EdgeUse{a, b, 1} : EdgeUse{b, a, -1});
-    }
-    FaceKey key{c, false};
-    // Sorting three values with swaps: each swap flips the parity.
-    auto& v = key.sorted;
-    if (v[0] > v[1]) std::swap(v[0], v[1]), key.odd = !key.odd;
-    if (v[1] > v[2]) std::swap(v[1], v[2]), key.odd = !key.odd;
-    if (v[0] > v[1]) std::swap(v[0], v[1]), key.odd = !key.odd;
-    faces.push_back(key);
+    faces.push_back(c);
     if (have_normals) {
       const glm::dvec3 face = glm::cross(p1 - p0, p2 - p0);
       if (glm::dot(face, face) > 0.0) {
@@ -79,30 +65,66 @@ MeshSanity check_mesh_sanity(const Mesh& mesh) {
       }
     }
   }
-  std::sort(edges.begin(), edges.end(),
-            [](const EdgeUse& x, const EdgeUse& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    int direction = 0;
-    while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) direction += edges[j++].direction;
-    const std::size_t uses = j - i;
-    if (uses == 1) ++s.boundary_edges;
-    if (uses > 2) ++s.non_manifold_edges;
-    if (uses == 2 && direction != 0) ++s.inconsistent_edges;
-    i = j;
+  const std::uint32_t classes = std::uint32_t(mesh.positions.size());
+  {
+    const HalfEdgeBuckets buckets = sort_half_edges(faces, classes);
+    for_each_edge(buckets, [&](std::uint32_t a, std::uint32_t, std::span<const std::uint64_t> uses) {
+      int direction = 0;  // +1 for each face running the edge from its lower vertex
+      for (const std::uint64_t e : uses) {
+        const std::uint32_t h = std::uint32_t(e);
+        direction += faces[h / 3][h % 3] == a ? 1 : -1;
+      }
+      if (uses.size() == 1) ++s.boundary_edges;
+      if (uses.size() > 2) ++s.non_manifold_edges;
+      if (uses.size() == 2 && direction != 0) ++s.inconsistent_edges;
+    });
   }
-  std::sort(faces.begin(), faces.end(), [](const FaceKey& x, const FaceKey& y) { return x.sorted < y.sorted; });
-  for (std::size_t i = 0; i < faces.size();) {
-    std::size_t j = i, odd = 0;
-    while (j < faces.size() && faces[j].sorted == faces[i].sorted) odd += faces[j++].odd ? 1 : 0;
-    const std::size_t even = (j - i) - odd;
-    const std::size_t pairs = std::min(even, odd);
-    s.opposite_duplicates += pairs;
-    // What is left after pairing has one winding; without a pair, one of
-    // them is the original.
-    const std::size_t rest = (j - i) - 2 * pairs;
-    s.same_duplicates += pairs > 0 ? rest : (rest > 0 ? rest - 1 : 0);
-    i = j;
+  // Repeated faces: bucketed by their lowest vertex (a counting sort), then
+  // sorted by the other two inside each bucket (a handful of faces).
+  struct FaceKey {
+    std::uint32_t b, c;  // the two higher vertices, b < c
+    bool odd;            // the face's corner order is an odd permutation of (a, b, c)
+  };
+  std::vector<std::uint32_t> begin(std::size_t(classes) + 1, 0);
+  std::vector<FaceKey> keyed(faces.size());
+  {
+    std::vector<std::uint32_t> lowest(faces.size());
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      std::array<std::uint32_t, 3> v = faces[f];
+      bool odd = false;
+      // Sorting three values with swaps: each swap flips the parity.
+      if (v[0] > v[1]) std::swap(v[0], v[1]), odd = !odd;
+      if (v[1] > v[2]) std::swap(v[1], v[2]), odd = !odd;
+      if (v[0] > v[1]) std::swap(v[0], v[1]), odd = !odd;
+      lowest[f] = v[0];
+      keyed[f] = {v[1], v[2], odd};
+      ++begin[std::size_t(v[0]) + 1];
+    }
+    for (std::size_t v = 0; v < classes; ++v) begin[v + 1] += begin[v];
+    std::vector<FaceKey> sorted(faces.size());
+    std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+    for (std::size_t f = 0; f < faces.size(); ++f) sorted[fill[lowest[f]]++] = keyed[f];
+    keyed = std::move(sorted);
+  }
+  faces = {};
+  const auto before = [](const FaceKey& x, const FaceKey& y) { return x.b != y.b ? x.b < y.b : x.c < y.c; };
+  for (std::size_t v = 0; v < classes; ++v) {
+    FaceKey* const lo = keyed.data() + begin[v];
+    FaceKey* const hi = keyed.data() + begin[v + 1];
+    if (hi - lo > 1) std::sort(lo, hi, before);
+    for (FaceKey* i = lo; i < hi;) {
+      FaceKey* j = i;
+      std::size_t odd = 0;
+      while (j < hi && j->b == i->b && j->c == i->c) odd += (j++)->odd ? 1 : 0;
+      const std::size_t run = std::size_t(j - i), even = run - odd;
+      const std::size_t pairs = std::min(even, odd);
+      s.opposite_duplicates += pairs;
+      // What is left after pairing has one winding; without a pair, one of
+      // them is the original.
+      const std::size_t rest = run - 2 * pairs;
+      s.same_duplicates += pairs > 0 ? rest : (rest > 0 ? rest - 1 : 0);
+      i = j;
+    }
   }
   const glm::dvec3 size = glm::dvec3(bounds.max) - glm::dvec3(bounds.min);
   s.box_volume = size.x * size.y * size.z;

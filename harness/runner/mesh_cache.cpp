@@ -28,6 +28,14 @@ constexpr std::uint64_t kMaxCacheFileBytes = std::uint64_t(4) << 30;
 // byte order fails its checks and is rebuilt).
 class Writer {
  public:
+  // `payload_bytes`: what the fields will take (an estimate is fine): the
+  // file is built in one buffer of that size, header first, with no
+  // regrowth or final copy (a 253 MB edge file was copied three times, each
+  // copy first-touching fresh memory at about 30 us a 4 KiB page here).
+  explicit Writer(std::size_t payload_bytes = 0) {
+    out_.reserve(kHeaderBytes + payload_bytes + 8);
+    out_.resize(kHeaderBytes);
+  }
   template <typename T>
   void put(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -43,19 +51,23 @@ class Writer {
     out_ += s;
   }
   std::string finish(std::uint32_t kind) {
-    std::string file(kMagic, sizeof kMagic);
-    const auto append = [&](const auto& v) { file.append(reinterpret_cast<const char*>(&v), sizeof v); };
-    append(kMeshCacheFormat);
-    append(kind);
-    append(std::uint64_t(out_.size()));
-    file += out_;
-    append(std::uint64_t(XXH3_64bits(out_.data(), out_.size())));
-    return file;
+    const std::uint64_t size = out_.size() - kHeaderBytes;
+    std::memcpy(out_.data(), kMagic, sizeof kMagic);
+    std::memcpy(out_.data() + 8, &kMeshCacheFormat, 4);
+    std::memcpy(out_.data() + 12, &kind, 4);
+    std::memcpy(out_.data() + 16, &size, 8);
+    put(std::uint64_t(XXH3_64bits(out_.data() + kHeaderBytes, std::size_t(size))));
+    return std::move(out_);
   }
 
  private:
   std::string out_;
 };
+
+template <typename T>
+std::size_t bytes_of(const std::vector<T>& v) {
+  return 8 + v.size() * sizeof(T);
+}
 
 // Reads what Writer wrote; every read checked against the bytes left.
 class Reader {
@@ -174,6 +186,7 @@ std::string MeshCache::mesh_key(const fs::path& file, const models::ImportOption
   feed(o.fix_winding);
   feed(o.max_triangles);
   feed(o.max_vertices);
+  feed(o.assimp_only);
   return h.hex();
 }
 
@@ -189,7 +202,10 @@ std::string MeshCache::edges_key(const std::string& mesh_key, const models::Edge
 }
 
 std::string serialize_mesh(const models::Mesh& m) {
-  Writer w;
+  std::size_t warnings = 0;
+  for (const std::string& s : m.warnings) warnings += 8 + s.size();
+  Writer w(8 + m.name.size() + bytes_of(m.positions) + bytes_of(m.normals) + bytes_of(m.indices) +
+           sizeof m.source_transform + 8 + warnings);
   w.put_string(m.name);
   w.put_array(m.positions);
   w.put_array(m.normals);
@@ -237,7 +253,7 @@ std::optional<models::Mesh> deserialize_mesh(const std::string& bytes, std::stri
 // arithmetic classify_edges uses (so they are the same bits): storing them
 // would double the file for nothing.
 std::string serialize_edges(const models::EdgeClassification& e) {
-  Writer w;
+  Writer w(bytes_of(e.positions) + bytes_of(e.faces) + 8 + 20 * e.edges.size() + 8 + e.edges.size() + 16);
   w.put_array(e.positions);
   w.put_array(e.faces);
   std::vector<std::uint32_t> packed;

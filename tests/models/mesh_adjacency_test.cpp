@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <set>
 #include <filesystem>
@@ -213,6 +214,14 @@ TEST(MeshPreparationAgainstTheOldCode, RealMeshesInGoochRealMeshes) {
     ++compared;
   }
   EXPECT_GT(compared, 0) << "no .ply, .stl or .obj file in " << dir;
+}
+
+// Only non-finite positions (a PLY body read before validation; the range
+// of cells was max - min of nothing, a signed overflow: fuzz_mesh_import).
+TEST(WeldByPosition, NoFinitePositionAtAllIsEveryVertexItsOwnClass) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const std::vector<glm::vec3> p{{nan, 0, 0}, {inf, inf, inf}, {nan, nan, nan}};
+  EXPECT_EQ(weld_by_position(p, 1e-5f), (std::vector<std::uint32_t>{0, 1, 2}));
 }
 
 TEST(WeldByPosition, TakesTheLowestNumberedRepresentativeWithinTheTolerance) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "models/procedural.h"
+#include "tests/models/reference_mesh_prep.h"
 
 namespace gooch::models {
 namespace {
@@ -152,6 +153,61 @@ TEST(MeshSanity, SplitNormalsAtOnePositionAreOneVertexForTopology) {
   const MeshSanity s = check_mesh_sanity(cube(1));
   EXPECT_TRUE(s.closed());
   EXPECT_EQ(s.boundary_edges, 0u);
+}
+
+void expect_same_sanity(const Mesh& m, const std::string& what) {
+  const MeshSanity a = check_mesh_sanity(m), b = reference::check_mesh_sanity(m);
+  EXPECT_EQ(a.triangles, b.triangles) << what;
+  EXPECT_EQ(a.boundary_edges, b.boundary_edges) << what;
+  EXPECT_EQ(a.non_manifold_edges, b.non_manifold_edges) << what;
+  EXPECT_EQ(a.inconsistent_edges, b.inconsistent_edges) << what;
+  EXPECT_EQ(a.opposite_duplicates, b.opposite_duplicates) << what;
+  EXPECT_EQ(a.same_duplicates, b.same_duplicates) << what;
+  EXPECT_EQ(a.signed_volume, b.signed_volume) << what;
+  EXPECT_EQ(a.box_volume, b.box_volume) << what;
+  EXPECT_EQ(a.normals_against_winding, b.normals_against_winding) << what;
+  EXPECT_EQ(a.corners, b.corners) << what;
+}
+
+// The linear counting against the sorting it replaced (tests/models/reference_mesh_prep.h).
+TEST(MeshSanity, CountsAsTheSortingCheckDid) {
+  std::vector<std::pair<std::string, Mesh>> meshes{
+      {"sphere", uv_sphere(24, 12)}, {"icosphere", icosphere(4)}, {"torus", torus(24, 12)}, {"cube", cube(3)},
+      {"cylinder", open_cylinder(16, 3)}, {"part", flanged_shaft(24)}, {"teapot", teapot(6)}};
+  // Damage of every kind the check counts: doubled faces both ways (three
+  // copies of some), faces turned, a fin (non-manifold), holes.
+  Mesh damaged = torus(20, 10);
+  const std::size_t t = damaged.triangle_count();
+  for (std::size_t f = 0; f < t; f += 7) {
+    const std::uint32_t a = damaged.indices[3 * f], b = damaged.indices[3 * f + 1], c = damaged.indices[3 * f + 2];
+    damaged.indices.insert(damaged.indices.end(), {a, c, b});
+    if (f % 21 == 0) damaged.indices.insert(damaged.indices.end(), {b, c, a});
+    if (f % 35 == 0) damaged.indices.insert(damaged.indices.end(), {a, b, c});
+  }
+  for (std::size_t f = 3; f < t; f += 11) std::swap(damaged.indices[3 * f + 1], damaged.indices[3 * f + 2]);
+  damaged.indices.erase(damaged.indices.begin() + 30, damaged.indices.begin() + 60);
+  damaged.positions.push_back(glm::vec3(3.0f, 0.0f, 0.0f));
+  damaged.normals.push_back(glm::vec3(0.0f, 0.0f, 1.0f));
+  damaged.indices.insert(damaged.indices.end(), {damaged.indices[0], damaged.indices[1],
+                                                 std::uint32_t(damaged.positions.size() - 1)});
+  {
+    const MeshSanity d = check_mesh_sanity(damaged);
+    EXPECT_GT(d.opposite_duplicates, 0u);
+    EXPECT_GT(d.same_duplicates, 0u);
+    EXPECT_GT(d.non_manifold_edges, 0u);
+    EXPECT_GT(d.inconsistent_edges, 0u);
+    EXPECT_GT(d.boundary_edges, 0u);
+  }
+  meshes.emplace_back("damaged", damaged);
+  for (auto& [name, m] : meshes) {
+    expect_same_sanity(m, name);
+    Mesh inward = m;
+    reverse_winding(inward);
+    expect_same_sanity(inward, name + " reversed");
+    Mesh unnormalled = m;
+    unnormalled.normals.clear();
+    expect_same_sanity(unnormalled, name + " without normals");
+  }
 }
 
 }  // namespace

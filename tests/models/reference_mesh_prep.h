@@ -21,6 +21,7 @@
 
 #include "models/edge_extraction.h"
 #include "models/mesh.h"
+#include "models/mesh_sanity.h"
 
 namespace gooch::models::reference {
 
@@ -339,4 +340,87 @@ inline Mesh icosphere(int subdivisions) {
   for (const auto& f : faces) triangle(f[0], f[1], f[2]);
   return m;
 }
+// The sanity check before it counted edges and repeated faces with the
+// linear bucketing (two std::sorts: 2.4-4.9 s of a 5.1M-triangle import).
+inline MeshSanity check_mesh_sanity(const Mesh& mesh) {
+  MeshSanity s;
+  // Positions within a millionth of the model's size are one vertex, as for
+  // edge extraction (a UV sphere's seam and poles differ by rounding only).
+  const Bounds bounds = mesh.bounds();
+  const glm::vec3 extent = bounds.max - bounds.min;
+  const float tolerance = 1e-6f * std::max({extent.x, extent.y, extent.z, 1e-30f});
+  const std::vector<std::uint32_t> cls = models::position_classes(mesh.positions, tolerance);
+  struct EdgeUse {
+    std::uint32_t a, b;  // a < b
+    int direction;       // +1 when the face runs a -> b
+  };
+  struct FaceKey {
+    std::array<std::uint32_t, 3> sorted;
+    bool odd;  // the face's corner order is an odd permutation of `sorted`
+  };
+  std::vector<EdgeUse> edges;
+  std::vector<FaceKey> faces;
+  edges.reserve(mesh.indices.size());
+  faces.reserve(mesh.triangle_count());
+  const bool have_normals = mesh.normals.size() == mesh.positions.size();
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const std::array<std::uint32_t, 3> corner{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
+    const std::array<std::uint32_t, 3> c{cls[corner[0]], cls[corner[1]], cls[corner[2]]};
+    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;
+    ++s.triangles;
+    const glm::dvec3 p0(mesh.positions[c[0]]), p1(mesh.positions[c[1]]), p2(mesh.positions[c[2]]);
+    s.signed_volume += glm::dot(p0, glm::cross(p1, p2)) / 6.0;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = c[std::size_t(k)], b = c[std::size_t((k + 1) % 3)];
+      edges.push_back(a < b ? EdgeUse{a, b, 1} : EdgeUse{b, a, -1});
+    }
+    FaceKey key{c, false};
+    // Sorting three values with swaps: each swap flips the parity.
+    auto& v = key.sorted;
+    if (v[0] > v[1]) std::swap(v[0], v[1]), key.odd = !key.odd;
+    if (v[1] > v[2]) std::swap(v[1], v[2]), key.odd = !key.odd;
+    if (v[0] > v[1]) std::swap(v[0], v[1]), key.odd = !key.odd;
+    faces.push_back(key);
+    if (have_normals) {
+      const glm::dvec3 face = glm::cross(p1 - p0, p2 - p0);
+      if (glm::dot(face, face) > 0.0) {
+        for (const std::uint32_t i : corner) {
+          const glm::dvec3 n(mesh.normals[i]);
+          if (glm::dot(n, n) == 0.0) continue;
+          ++s.corners;
+          if (glm::dot(n, face) < 0.0) ++s.normals_against_winding;
+        }
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end(),
+            [](const EdgeUse& x, const EdgeUse& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    int direction = 0;
+    while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) direction += edges[j++].direction;
+    const std::size_t uses = j - i;
+    if (uses == 1) ++s.boundary_edges;
+    if (uses > 2) ++s.non_manifold_edges;
+    if (uses == 2 && direction != 0) ++s.inconsistent_edges;
+    i = j;
+  }
+  std::sort(faces.begin(), faces.end(), [](const FaceKey& x, const FaceKey& y) { return x.sorted < y.sorted; });
+  for (std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i, odd = 0;
+    while (j < faces.size() && faces[j].sorted == faces[i].sorted) odd += faces[j++].odd ? 1 : 0;
+    const std::size_t even = (j - i) - odd;
+    const std::size_t pairs = std::min(even, odd);
+    s.opposite_duplicates += pairs;
+    // What is left after pairing has one winding; without a pair, one of
+    // them is the original.
+    const std::size_t rest = (j - i) - 2 * pairs;
+    s.same_duplicates += pairs > 0 ? rest : (rest > 0 ? rest - 1 : 0);
+    i = j;
+  }
+  const glm::dvec3 size = glm::dvec3(bounds.max) - glm::dvec3(bounds.min);
+  s.box_volume = size.x * size.y * size.z;
+  return s;
+}
+
 }  // namespace gooch::models::reference
