@@ -36,6 +36,12 @@ struct Mesh {
   // (models/mesh_sanity.h: inward winding, doubled faces, ...); reports show
   // them beside the case's result.
   std::vector<std::string> warnings;
+  // Closed and consistently wound outward (models/mesh_sanity.h:
+  // orientation_known() and not wound_inward()), so no back face can be seen
+  // from outside: the surface passes may cull them (render/surface_pass.h).
+  // Set by import_mesh and make_procedural; false (nothing culled) wherever
+  // it was not established, or the mesh changed after.
+  bool closed_outward = false;
 
   std::size_t triangle_count() const { return indices.size() / 3; }
   Bounds bounds() const;
@@ -49,6 +55,7 @@ struct Mesh {
     f("indices", indices);
     f("source_transform", source_transform);
     f("warnings", warnings);
+    f("closed_outward", closed_outward);
   }
 };
 

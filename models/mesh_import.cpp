@@ -483,6 +483,7 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
   if (generate) r.sanity.corners = r.sanity.normals_against_winding = 0;  // the file's normals are not used
   if (options.fix_winding) r.fix = fix_winding(mesh, r.sanity);
   mesh.warnings = sanity_warnings(r.sanity, r.fix);
+  mesh.closed_outward = r.sanity.orientation_known() && (r.sanity.wound_inward() == r.fix.faces_reversed);
   if (generate) {
     compute_crease_normals(mesh, options.crease_angle_degrees, options.weld_tolerance);
     r.normals_generated = true;

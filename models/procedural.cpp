@@ -1,5 +1,7 @@
 #include "models/procedural.h"
 
+#include "models/mesh_sanity.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -464,7 +466,10 @@ Mesh make_procedural(std::string_view name, const ProceduralParams& params) {
   if (const std::string why = procedural_params_error(*shape, params); !why.empty()) {
     throw Error(ExitCode::input, "procedural model '" + std::string(name) + "': " + why);
   }
-  return shape->make(params);
+  Mesh mesh = shape->make(params);
+  const MeshSanity sanity = check_mesh_sanity(mesh);
+  mesh.closed_outward = sanity.orientation_known() && !sanity.wound_inward();
+  return mesh;
 }
 
 std::string procedural_table_markdown() {

@@ -101,7 +101,9 @@ ModelDraw draw_model(const Program& program, const GpuMesh& mesh, const SurfaceF
   glEnable(GL_BLEND);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE_MINUS_DST_COLOR, GL_ONE);
+  if (frame.cull_back_faces) glEnable(GL_CULL_FACE);  // as draw_surface: no back face can be seen
   mesh.draw();
+  glDisable(GL_CULL_FACE);
   ++done.mesh_draws;
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);

@@ -45,6 +45,19 @@ Program build_surface_program(const SurfaceVariant& variant) {
                   compose_shader("harness/render/shaders/surface.frag", defines, aliases)});
 }
 
+bool back_faces_hidden(bool closed_outward, const models::Bounds& object_bounds, const glm::dmat4& model,
+                       const scene::Camera& camera) {
+  if (!closed_outward || !(glm::determinant(glm::dmat3(model)) > 0.0)) return false;
+  for (int i = 0; i < 8; ++i) {
+    const glm::dvec3 corner((i & 1) ? object_bounds.max.x : object_bounds.min.x,
+                            (i & 2) ? object_bounds.max.y : object_bounds.min.y,
+                            (i & 4) ? object_bounds.max.z : object_bounds.min.z);
+    // View space looks down -z: in front of the near plane is z < -near.
+    if (!((camera.view * model * glm::dvec4(corner, 1.0)).z < -camera.near_plane)) return false;
+  }
+  return true;
+}
+
 bool reversed_depth_available() { return clip_control_function() != nullptr; }
 
 void apply_depth_convention(bool reversed) {
@@ -78,7 +91,13 @@ void draw_surface(const Program& program, const GpuMesh& mesh, const SurfaceFram
   apply_depth_convention(frame.camera.reversed_depth);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(frame.camera.reversed_depth ? GL_GREATER : GL_LESS);
+  if (frame.cull_back_faces) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+  }
   mesh.draw();
+  glDisable(GL_CULL_FACE);
   check_errors(("drawing " + program.name()).c_str());
 }
 

@@ -18,6 +18,7 @@
 
 #include "harness/scene/camera.h"
 #include "harness/render/gpu_mesh.h"
+#include "models/mesh.h"
 #include "harness/render/program.h"
 
 namespace gooch::render {
@@ -43,7 +44,24 @@ struct SurfaceFrame {
   glm::dmat4 model{1.0};
   scene::Camera camera;
   glm::dvec3 light_direction{0.0, 0.0, 1.0};  // unit, towards the light (world space)
+  // Back faces culled in the surface passes: only where none can be seen
+  // (a closed mesh wound outward, seen from outside its box, an unmirrored
+  // model matrix: back_faces_hidden), so the image is the same while
+  // llvmpipe sets up and rasterises half the triangles (a 5.1M-triangle
+  // closed mesh: README, "CAD-sized meshes").
+  bool cull_back_faces = false;
 };
+
+// Whether no back face of a mesh can be seen in a frame: the mesh is closed
+// and consistently wound outward (`closed_outward`: MeshSanity's
+// orientation_known() and not wound_inward()), its whole bounding box lies
+// beyond the near plane (every ray, perspective or orthographic, starts
+// outside the surface and no clipped hole opens it; a front face hides the
+// back faces behind it, and the far plane clips those no sooner than it),
+// and `model` does not mirror (a mirror turns outward faces clockwise on
+// screen).
+bool back_faces_hidden(bool closed_outward, const models::Bounds& object_bounds, const glm::dmat4& model,
+                       const scene::Camera& camera);
 
 // Sets the frame's uniforms on `program` (in use) and draws the mesh. A
 // camera with reversed_depth draws with clip control ZERO_TO_ONE and

@@ -195,6 +195,7 @@ GlCaseRenderer::ModelEntry& GlCaseRenderer::model_entry(const suite::ModelSpec& 
     e.mesh = load_case_mesh(model, mesh_cache_ ? &*mesh_cache_ : nullptr, &e.cache_key);
     const profile::Scope timed(profile::Stage::mesh_checks);
     e.normals_can_vanish = models::interpolated_normals_can_vanish(e.mesh);
+    e.bounds = e.mesh.bounds();
     ++counts_.meshes_loaded;
     it = models_.emplace(key, std::move(e)).first;
   }
@@ -341,6 +342,7 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   frame.model = view.model;
   frame.camera = view.camera;
   frame.light_direction = view.light;
+  frame.cull_back_faces = render::back_faces_hidden(entry.mesh.closed_outward, entry.bounds, view.model, view.camera);
   if (spec.shader) {
     render::UserFrame user;
     user.model = view.model;

@@ -146,6 +146,7 @@ class GlCaseRenderer {
     models::Mesh mesh;
     std::string cache_key;  // MeshCache::mesh_key of an imported mesh when a cache is set
     bool normals_can_vanish = true;  // models::interpolated_normals_can_vanish, once
+    models::Bounds bounds;           // of the mesh, once (back-face culling: render::back_faces_hidden)
     std::unique_ptr<render::GpuMesh> gpu;
     std::map<double, models::EdgeClassification> edges;
   };

@@ -205,7 +205,7 @@ std::string serialize_mesh(const models::Mesh& m) {
   std::size_t warnings = 0;
   for (const std::string& s : m.warnings) warnings += 8 + s.size();
   Writer w(8 + m.name.size() + bytes_of(m.positions) + bytes_of(m.normals) + bytes_of(m.indices) +
-           sizeof m.source_transform + 8 + warnings);
+           sizeof m.source_transform + 8 + warnings + 1);
   w.put_string(m.name);
   w.put_array(m.positions);
   w.put_array(m.normals);
@@ -213,6 +213,7 @@ std::string serialize_mesh(const models::Mesh& m) {
   w.put(m.source_transform);
   w.put(std::uint64_t(m.warnings.size()));
   for (const std::string& s : m.warnings) w.put_string(s);
+  w.put(std::uint8_t(m.closed_outward ? 1 : 0));
   return w.finish(kKindMesh);
 }
 
@@ -234,6 +235,12 @@ std::optional<models::Mesh> deserialize_mesh(const std::string& bytes, std::stri
       return std::nullopt;
     }
   }
+  std::uint8_t closed_outward = 0;
+  if (!r.get(closed_outward) || closed_outward > 1) {
+    why = "no valid closed_outward flag";
+    return std::nullopt;
+  }
+  m.closed_outward = closed_outward == 1;
   if (!r.done()) {
     why = "bytes after its last field";
     return std::nullopt;

@@ -29,7 +29,7 @@
 
 namespace gooch::runner {
 
-inline constexpr std::uint32_t kMeshCacheFormat = 1;
+inline constexpr std::uint32_t kMeshCacheFormat = 2;  // 2: Mesh::closed_outward
 
 class MeshCache {
  public:

@@ -8,6 +8,7 @@ gooch_add_test_binary(harness GL
     render/lighting_binding_test.cpp
     render/user_program_test.cpp
     render/program_test.cpp
+    render/surface_pass_test.cpp
     cli/cli_test.cpp
     cli/profile_test.cpp
   LIBS gooch_render gooch_image_io)

@@ -300,8 +300,16 @@ TEST_F(MeshImport, WarningsTravelWithTheMeshAndFixWindingReversesInwardFaces) {
   EXPECT_GT(top_normal_z(fixed), 0.0f);
   ASSERT_EQ(fixed.warnings.size(), 1u);
   EXPECT_NE(fixed.warnings[0].find("reversed, as fix_winding asks"), std::string::npos);
+  // Closed and outward (back faces may be culled) only once the faces point out.
+  EXPECT_FALSE(as_is.closed_outward);
+  EXPECT_TRUE(fixed.closed_outward);
   // A sound file has no warnings.
-  EXPECT_TRUE(import_mesh(write("outward.obj", obj_text(fixture()))).warnings.empty());
+  const Mesh sound = import_mesh(write("outward.obj", obj_text(fixture())));
+  EXPECT_TRUE(sound.warnings.empty());
+  EXPECT_TRUE(sound.closed_outward);
+  Mesh open = fixture();
+  open.indices.resize(open.indices.size() - 3);
+  EXPECT_FALSE(import_mesh(write("open.obj", obj_text(open))).closed_outward);
 }
 
 TEST_F(MeshImport, MeshesOverTheCapsAreUnsupported) {

@@ -83,8 +83,8 @@ TEST(CaseHash, TheMeshShadersRendererDriverAndToolVersionChangeIt) {
   // Pinned: a field added to CaseInputs or Mesh must be added to its visit().
   [[maybe_unused]] const auto& [spec_, mesh_, shader_sources, renderer, driver, tool_version] = base;
   EXPECT_EQ(visited_field_count(base), 6);
-  [[maybe_unused]] const auto& [name, positions, normals, indices, source_transform, warnings] = mesh;
-  EXPECT_EQ(visited_field_count(mesh), 6);
+  [[maybe_unused]] const auto& [name, positions, normals, indices, source_transform, warnings, closed_outward] = mesh;
+  EXPECT_EQ(visited_field_count(mesh), 7);
 }
 
 TEST(TruthCacheKey, EveryFieldThatDrawsChangesItButNotThoseThatJudgeOrName) {

@@ -49,6 +49,7 @@ void expect_same_mesh(const models::Mesh& a, const models::Mesh& b) {
   EXPECT_EQ(a.indices, b.indices);
   EXPECT_EQ(a.source_transform, b.source_transform);
   EXPECT_EQ(a.warnings, b.warnings);
+  EXPECT_EQ(a.closed_outward, b.closed_outward);
 }
 
 // Overwrites the stored XXH3 so that only the semantic checks can refuse.
@@ -83,6 +84,12 @@ TEST(MeshCache, MeshesComeBackWhole) {
   const std::optional<models::Mesh> back = deserialize_mesh(serialize_mesh(mesh), why);
   ASSERT_TRUE(back) << why;
   expect_same_mesh(mesh, *back);
+  // Both values of the closed-and-outward flag (the teapot is open).
+  const models::Mesh closed = models::make_procedural("part");
+  ASSERT_TRUE(closed.closed_outward);
+  const std::optional<models::Mesh> closed_back = deserialize_mesh(serialize_mesh(closed), why);
+  ASSERT_TRUE(closed_back) << why;
+  expect_same_mesh(closed, *closed_back);
 }
 
 TEST(MeshCache, EveryCorruptionIsDetected) {
