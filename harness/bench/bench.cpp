@@ -118,6 +118,9 @@ class FloorRenderer {
     frame.model = view.model;
     frame.camera = view.camera;
     frame.light_direction = view.light;
+    // Back faces culled as the case renderer culls them, or the floor would
+    // rasterise twice the triangles the case does.
+    frame.cull_back_faces = render::back_faces_hidden(mesh.closed_outward, mesh.bounds(), view.model, view.camera);
     const bool second_pass = runner::plan_case(spec).highlight_pass;
     return [this, &gpu, &t, spec, frame, second_pass] {
       clear(t, spec);
@@ -133,7 +136,9 @@ class FloorRenderer {
         glEnable(GL_BLEND);
         glBlendEquation(GL_FUNC_ADD);
         glBlendFunc(GL_ONE_MINUS_DST_COLOR, GL_ONE);
+        if (frame.cull_back_faces) glEnable(GL_CULL_FACE);
         gpu.draw();
+        glDisable(GL_CULL_FACE);
         glDisable(GL_BLEND);
         glDepthMask(GL_TRUE);
         glDepthFunc(frame.camera.reversed_depth ? GL_GREATER : GL_LESS);
