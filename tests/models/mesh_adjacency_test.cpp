@@ -200,9 +200,21 @@ TEST(MeshPreparationAgainstTheOldCode, IcosphereIsTheSameMesh) {
   }
 }
 
-// Real scanned and CAD meshes are not in the tree (their licences do not
-// allow it, or do not say); point GOOCH_REAL_MESHES at a folder of them to
-// compare those too. Without it the test says so and checks nothing more.
+// Real meshes: those in the tree (tests/models/meshes: only public-domain
+// ones) always; point GOOCH_REAL_MESHES at a folder of others (scans and CAD
+// parts whose licences keep them out of the tree: README, "CAD-sized
+// meshes") to compare those too.
+TEST(MeshPreparationAgainstTheOldCode, RealMeshesInTheTree) {
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(GOOCH_SOURCE_DIR) / "tests/models/meshes")) {
+    if (entry.path().extension() != ".ply") continue;
+    SCOPED_TRACE(entry.path().string());
+    expect_same_edges(import_mesh(entry.path()));
+    ++compared;
+  }
+  EXPECT_GT(compared, 0) << "no PLY in tests/models/meshes";
+}
+
 TEST(MeshPreparationAgainstTheOldCode, RealMeshesInGoochRealMeshes) {
   const char* dir = std::getenv("GOOCH_REAL_MESHES");
   if (!dir || !*dir) GTEST_SKIP() << "GOOCH_REAL_MESHES is not set: no real meshes to compare";
@@ -210,14 +222,13 @@ TEST(MeshPreparationAgainstTheOldCode, RealMeshesInGoochRealMeshes) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string ext = entry.path().extension().string();
     if (ext != ".ply" && ext != ".stl" && ext != ".obj") continue;
+    SCOPED_TRACE(entry.path().string());
     expect_same_edges(import_mesh(entry.path()));
     ++compared;
   }
   EXPECT_GT(compared, 0) << "no .ply, .stl or .obj file in " << dir;
 }
 
-// Only non-finite positions (a PLY body read before validation; the range
-// of cells was max - min of nothing, a signed overflow: fuzz_mesh_import).
 TEST(WeldByPosition, NoFinitePositionAtAllIsEveryVertexItsOwnClass) {
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   const std::vector<glm::vec3> p{{nan, 0, 0}, {inf, inf, inf}, {nan, nan, nan}};
