@@ -136,7 +136,8 @@ std::string exit_code_help() {
   for (int c = 0; c <= int(ExitCode::internal); ++c) {
     s += "  " + std::to_string(c) + "  " + exit_code_name(ExitCode(c)) + "\n";
   }
-  s += "Codes 0-4 are the worst case status of a suite run; 5 and above mean the command could not run.";
+  s += "Codes 0-4 are the worst case status of a suite run (skip counts as 0, flaky as 1); 5 and above mean the "
+       "command could not run.";
   return s;
 }
 

@@ -17,6 +17,11 @@ namespace gooch::cli {
 
 using Run = std::function<int()>;
 
+// Runs `run` and turns what it throws into the message and exit code the
+// gooch command gives ("gooch check: error: ..."): main's rule, and an
+// isolated run's children's (harness/runner/isolated_run.h).
+int run_reporting_errors(const std::string& command, const Run& run);
+
 // --backend, --device, --gl-debug on a subcommand.
 void add_context_options(CLI::App& app, gl::ContextOptions& options);
 

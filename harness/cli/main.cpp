@@ -12,6 +12,7 @@
 #include <new>
 
 #include "harness/cli/commands.h"
+#include "harness/core/crash_guard.h"
 #include "harness/core/error.h"
 #include "harness/core/process_memory.h"
 
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   // process with SIGXFSZ; ignored, the write fails with EFBIG and the atomic
   // writer reports it (exit 7) and leaves the old file in place.
   std::signal(SIGXFSZ, SIG_IGN);
+  crash::install_handler();  // a GL driver's crash becomes a message and exit 8 or 4 (crash_guard.h)
   keep_and_reuse_memory();  // page faults cost 30 us each on this project's machines (process_memory.h)
   use_project_shader_cache();
   CLI::App app{"gooch: the SIGGRAPH 98 non-photorealistic lighting models, rendered headless and checked"};
@@ -88,27 +90,35 @@ int main(int argc, char** argv) {
   }
   for (auto& [sub, run] : runs) {
     if (!sub->parsed()) continue;
-    try {
-      return run();
-    } catch (const Error& e) {
-      std::fprintf(stderr, "gooch %s: error: %s\n", sub->get_name().c_str(), e.what());
-      return int(e.code());
-    } catch (const std::filesystem::filesystem_error& e) {
-      // Paths from the user are resolved through harness/core (files.h,
-      // paths.h), which name them in gooch::Error; a std::filesystem call
-      // that still fails on one (a symbolic link loop, permission denied, a
-      // name too long, a removed working folder) is the user's input, not a
-      // bug: exit 6, naming the path.
-      std::fprintf(stderr, "gooch %s: error: %s: %s\n", sub->get_name().c_str(), e.path1().c_str(),
-                   e.code().message().c_str());
-      return int(ExitCode::input);
-    } catch (const std::bad_alloc&) {
-      std::fprintf(stderr, "gooch %s: error: out of memory\n", sub->get_name().c_str());
-      return int(ExitCode::unsupported);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "gooch %s: internal error: %s\n", sub->get_name().c_str(), e.what());
-      return int(ExitCode::internal);
-    }
+    return cli::run_reporting_errors(sub->get_name(), run);
   }
   return int(ExitCode::usage);
 }
+
+namespace gooch::cli {
+
+int run_reporting_errors(const std::string& command, const Run& run) {
+  try {
+    return run();
+  } catch (const Error& e) {
+    std::fprintf(stderr, "gooch %s: error: %s\n", command.c_str(), e.what());
+    return int(e.code());
+  } catch (const std::filesystem::filesystem_error& e) {
+    // Paths from the user are resolved through harness/core (files.h,
+    // paths.h), which name them in gooch::Error; a std::filesystem call
+    // that still fails on one (a symbolic link loop, permission denied, a
+    // name too long, a removed working folder) is the user's input, not a
+    // bug: exit 6, naming the path.
+    std::fprintf(stderr, "gooch %s: error: %s: %s\n", command.c_str(), e.path1().c_str(),
+                 e.code().message().c_str());
+    return int(ExitCode::input);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "gooch %s: error: out of memory\n", command.c_str());
+    return int(ExitCode::unsupported);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gooch %s: internal error: %s\n", command.c_str(), e.what());
+    return int(ExitCode::internal);
+  }
+}
+
+}  // namespace gooch::cli

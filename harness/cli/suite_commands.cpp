@@ -14,10 +14,12 @@
 #include "harness/image_io/image_io.h"
 #include "harness/report/html_report.h"
 #include "harness/report/json_results.h"
+#include "harness/report/console.h"
 #include "harness/report/profile_report.h"
 #include "harness/runner/case_renderer.h"
 #include "harness/runner/case_truth.h"
 #include "harness/runner/contact_sheet.h"
+#include "harness/runner/isolated_run.h"
 #include "harness/runner/reference_prefetch.h"
 #include "harness/runner/suite_runner.h"
 #include "harness/suite/suite_file.h"
@@ -41,6 +43,7 @@ struct SuiteOptions {
   bool analytic_sphere = false;  // truth, check --against truth
   suite::LoadOptions load;
   bool profile = false;
+  bool isolate = false;  // --isolate (harness/runner/isolated_run.h)
 };
 
 void add_profile_option(CLI::App& app, bool& profile) {
@@ -71,6 +74,12 @@ void add_suite_options(CLI::App& app, SuiteOptions& o, bool needs_suite = true) 
   app.add_flag("--explain", o.run.explain, "print each case's render plan");
   add_read_outside_suite_option(app, o.load);
   add_profile_option(app, o.profile);
+  app.add_flag("--isolate", o.isolate,
+               "run the cases in a child process: a GL driver that crashes makes the case it was rendering an "
+               "error (naming the signal and the driver) and the cases left run in a new one");
+  // Test-only hooks (README, "Test-only options"), hidden from --help.
+  app.add_option("--test-crash-case", o.run.test_crash_case, "raise SIGSEGV inside this case's render")->group("");
+  app.add_option("--test-flaky-case", o.run.test_flaky_case, "alter this case's first render")->group("");
 }
 
 void apply_shard(const SuiteOptions& o, runner::RunOptions& run) {
@@ -90,6 +99,9 @@ bool needs_image_backend(const suite::Suite& s, bool against_truth) {
   }
   return false;
 }
+
+report::RunResults run_here(SuiteOptions& o, const suite::Suite& s, runner::RunOptions& run,
+                            runner::ChildChannel* channel);
 
 int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
   if (o.profile) profile::enable();
@@ -118,11 +130,59 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
     }
     run.images_dir = o.images;
   }
+  if (o.isolate && (o.profile || run.explain)) {
+    throw Error(ExitCode::usage, std::string("--isolate: not with ") + (o.profile ? "--profile" : "--explain") +
+                                     " (the child process renders; its stages and plans stay there)");
+  }
+  report::RunResults results;
+  if (!o.isolate) {
+    results = run_here(o, s, run, nullptr);
+  } else {
+    std::vector<std::string> names;
+    for (const suite::CaseSpec* c : runner::run_cases(s, run)) names.push_back(c->name);
+    const runner::IsolatedOutcome outcome = runner::run_isolated(
+        names,
+        [&](const std::vector<std::string>& only, runner::ChildChannel& channel) {
+          return run_reporting_errors(what, [&] {
+            runner::RunOptions child = run;
+            child.only_cases = only;
+            std::FILE* quiet = std::fopen("/dev/null", "w");  // the parent prints every case's line
+            child.console = quiet ? quiet : stdout;
+            child.on_case_start = [&channel](const std::string& name) { channel.case_started(name); };
+            child.on_case_result = [&channel](const report::CaseResult& c) { channel.case_finished(c); };
+            const report::RunResults r = run_here(o, s, child, &channel);
+            channel.run_finished(r);
+            return int(exit_code(r.worst()));
+          });
+        },
+        stdout);
+    if (outcome.child_exit >= 0) return outcome.child_exit;
+    results = outcome.results;
+    std::printf("%s\n", report::summary_line(results).c_str());
+    if (mode != runner::Mode::render && o.against != "truth") {
+      std::printf("%s\n", report::baseline_summary_line(results).c_str());
+    }
+    std::printf("isolated: %d child process%s\n", outcome.children, outcome.children == 1 ? "" : "es");
+  }
+  if (o.profile) attach_profile(results);
+  if (mode == runner::Mode::check) {
+    runner::write_reports(results, run.out_dir);
+    std::printf("report: %s\n", (run.out_dir / "index.html").string().c_str());
+  }
+  if (o.profile) print_profile(results);
+  return int(exit_code(results.worst()));
+}
+
+// The run from the GL context on: in this process, or in an isolated run's
+// child (which says when its context exists through `channel`).
+report::RunResults run_here(SuiteOptions& o, const suite::Suite& s, runner::RunOptions& run,
+                            runner::ChildChannel* channel) {
+  const char* what = run.mode == runner::Mode::check ? "check" : run.mode == runner::Mode::bless ? "bless" : "render";
   // The references are read and decoded ahead on a thread of their own from
   // here on: creating the GL context keeps one core busy and leaves the
   // other idle (reference_prefetch.h).
   std::optional<runner::ReferencePrefetch> prefetch;
-  if (mode == runner::Mode::check && o.against != "truth" && !run.incremental && run.pipeline) {
+  if (run.mode == runner::Mode::check && o.against != "truth" && !run.incremental && run.pipeline) {
     run.prefetch = &prefetch.emplace(runner::run_cases(s, run));
   }
   // GL is needed to render, and for the ground truth at GL's own sample
@@ -142,6 +202,10 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
                                 "\n(check --images --against truth samples the truth where this machine's GL puts "
                                 "a target's samples; --spp N needs no GL)");
     }
+  }
+  if (channel) {
+    channel->context_made(s.name, ctx ? ctx->info().gl_renderer + " (" + ctx->info().backend + ")"
+                                      : std::string("no GL context (check --images)"));
   }
   // PNG needs no OpenImageIO (image_io.h). When the run will need it (EXR
   // of the ground truth's cache, references in other formats), it loads on
@@ -185,14 +249,7 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
       return runner::render_case_regions(spec, renderer.mesh(spec.model), edges, truth);
     };
   }
-  report::RunResults results = runner::run_suite(s, renderer, run, references);
-  if (o.profile) attach_profile(results);
-  if (mode == runner::Mode::check) {
-    runner::write_reports(results, run.out_dir);
-    std::printf("report: %s\n", (run.out_dir / "index.html").string().c_str());
-  }
-  if (o.profile) print_profile(results);
-  return int(exit_code(results.worst()));
+  return runner::run_suite(s, renderer, run, references);
 }
 
 }  // namespace
@@ -214,6 +271,11 @@ Run add_check_command(CLI::App& app) {
   add_suite_options(app, *o);
   app.add_option("--out", o->out, "folder for the report and images (default out/check/<suite>)");
   app.add_flag("--write-images", o->run.write_all_images, "write the actual image of passing cases too");
+  app.add_option("--retries", o->run.retries,
+                 "render a failing case again up to N times; one that then passes is `flaky` (exit 1, as warn), "
+                 "not `fail`")
+      ->check(whole_number(0, 100))
+      ->capture_default_str();
   app.add_flag("--incremental", o->run.incremental,
                "skip cases whose inputs and reference are unchanged since they last passed (state in --out)");
   app.add_flag("--force", o->run.force, "with --incremental: render every case anyway (and refresh the state)");

@@ -8,11 +8,12 @@
 namespace gooch {
 
 // Exit codes of the gooch command. 0-4 are the worst case status of a suite
-// run (pass < warn < fail < missing reference < error); 5 and above say why a
-// command could not run at all. Documented in `gooch --help` and README.md.
+// run (pass and skip < warn and flaky < fail < missing reference < error); 5
+// and above say why a command could not run at all. Documented in `gooch
+// --help` and README.md.
 enum class ExitCode : int {
-  ok = 0,                 // every case passed (or the command succeeded)
-  warn = 1,               // worst case status: warn
+  ok = 0,                 // every case passed or was skipped as its suite asks (or the command succeeded)
+  warn = 1,               // worst case status: warn, or flaky (failed, then passed on a retry)
   fail = 2,               // worst case status: fail
   missing_reference = 3,  // worst case status: a reference image is missing
   case_error = 4,         // worst case status: a case could not be rendered or compared

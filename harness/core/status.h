@@ -12,10 +12,12 @@ namespace gooch {
 enum class Status : int {
   unchanged = 0,          // skipped by --incremental: inputs and reference unchanged since it last passed
   pass = 1,
-  warn = 2,               // within tolerance, but above the warning threshold
-  fail = 3,               // outside tolerance
-  missing_reference = 4,  // no reference image to compare with
-  error = 5,              // the case could not be rendered or compared
+  skip = 2,               // not run on this renderer, by the suite's `unsupported = "skip"`, with the reason
+  warn = 3,               // within tolerance, but above the warning threshold
+  flaky = 4,              // failed, then did not when rendered again (check --retries)
+  fail = 5,               // outside tolerance
+  missing_reference = 6,  // no reference image to compare with
+  error = 7,              // the case could not be rendered or compared
 };
 
 inline Status worst(Status a, Status b) { return int(a) >= int(b) ? a : b; }
@@ -24,7 +26,9 @@ inline const char* to_string(Status s) {
   switch (s) {
     case Status::unchanged: return "unchanged";
     case Status::pass: return "pass";
+    case Status::skip: return "skip";
     case Status::warn: return "warn";
+    case Status::flaky: return "flaky";
     case Status::fail: return "fail";
     case Status::missing_reference: return "missing-reference";
     case Status::error: return "error";
@@ -43,8 +47,10 @@ inline Status parse_status(const std::string& s) {
 inline ExitCode exit_code(Status s) {
   switch (s) {
     case Status::unchanged:
-    case Status::pass: return ExitCode::ok;
-    case Status::warn: return ExitCode::warn;
+    case Status::pass:
+    case Status::skip: return ExitCode::ok;  // what the suite asked for; the summary counts it
+    case Status::warn:
+    case Status::flaky: return ExitCode::warn;  // passed on a retry: look at it, as at a warning
     case Status::fail: return ExitCode::fail;
     case Status::missing_reference: return ExitCode::missing_reference;
     case Status::error: return ExitCode::case_error;

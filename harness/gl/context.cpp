@@ -1,3 +1,4 @@
+#include "harness/core/crash_guard.h"
 #include "harness/gl/context.h"
 
 #include <algorithm>
@@ -126,6 +127,12 @@ void Context::finish_setup(ProcAddress resolve, bool debug) {
 }
 
 std::unique_ptr<Context> create_context(const ContextOptions& options) {
+  // A driver that crashes while the context is made (GALLIUM_DRIVER=zink
+  // without a Vulkan device: SIGSEGV inside Mesa) is named and is exit 8.
+  const std::string env = crash::driver_environment();
+  const crash::Scope guard("creating a GL context (backend " + options.backend + ", device " + options.device +
+                               (env.empty() ? "" : ", " + env) + "); no case was rendered",
+                           ExitCode::no_context);
   const std::string& b = options.backend;
   // GOOCH_NO_GL (set, not empty): every backend is treated as missing, as on
   // a machine with none: the tests of the commands that need no GL (check

@@ -23,9 +23,11 @@ std::string f1(double v) {
 
 const char* status_label(Status s) {
   switch (s) {
-    case Status::unchanged: return "SKIP";
+    case Status::unchanged: return "SAME";
     case Status::pass: return "PASS";
+    case Status::skip: return "SKIP";
     case Status::warn: return "WARN";
+    case Status::flaky: return "FLAKY";
     case Status::fail: return "FAIL";
     case Status::missing_reference: return "MISS";
     case Status::error: return "ERROR";
@@ -59,9 +61,20 @@ std::string summary_line(const std::map<Status, int>& counts) {
     auto it = counts.find(s);
     return std::to_string(it == counts.end() ? 0 : it->second);
   };
+  // Named only when there are some, so that the line CI scripts read stays as it was.
+  std::string more;
+  if (n(Status::flaky) != "0") more += ", " + n(Status::flaky) + " flaky";
+  if (n(Status::skip) != "0") more += ", " + n(Status::skip) + " skipped";
   return n(Status::pass) + " passed, " + n(Status::fail) + " failed, " + n(Status::warn) + " warned, " +
          n(Status::missing_reference) + " missing references, " + n(Status::error) + " errors, " +
-         n(Status::unchanged) + " unchanged";
+         n(Status::unchanged) + " unchanged" + more;
+}
+
+std::string baseline_summary_line(const RunResults& r) {
+  int keyed = 0;
+  for (const CaseResult& c : r.cases) keyed += !c.baseline_key.empty() || !c.tolerance_key.empty();
+  return "renderer key " + r.renderer_key + ": " + std::to_string(keyed) + " of " + std::to_string(r.cases.size()) +
+         " cases judged by a keyed baseline or tolerance";
 }
 
 ConsoleProgress::ConsoleProgress(std::FILE* out, int total) : ConsoleProgress(out, total, isatty(fileno(out)) != 0) {}
@@ -88,6 +101,7 @@ void ConsoleProgress::finish(const CaseResult& c) {
   clear();
   ++done_;
   std::fprintf(out_, "%s\n", case_line(c).c_str());
+  for (const std::string& a : c.adjustments) std::fprintf(out_, "      changed: %s\n", a.c_str());
   for (const std::string& w : c.warnings) std::fprintf(out_, "      warning: %s\n", w.c_str());
   std::fflush(out_);
 }

@@ -13,13 +13,17 @@ namespace gooch::report {
 
 // "PASS  paper/sphere-gooch  rms 0.0012 max 0.031 @ (10,20) G  12.3 ms",
 // followed by "  - <message>" when the case has one. Labels are padded to 5
-// columns: PASS, WARN, FAIL, MISS (missing reference), ERROR, SKIP (unchanged).
+// columns: PASS, WARN, FLAKY, FAIL, MISS (missing reference), ERROR, SKIP (not
+// run by the suite's policy), SAME (unchanged since it last passed).
 std::string case_line(const CaseResult& c);
 const char* status_label(Status s);
 
-// "3 passed, 1 failed, 0 warned, 0 missing references, 0 errors, 2 unchanged".
+// "3 passed, 1 failed, 0 warned, 0 missing references, 0 errors, 2 unchanged",
+// then ", 1 flaky" and ", 2 skipped" where there are some.
 std::string summary_line(const std::map<Status, int>& counts);
 inline std::string summary_line(const RunResults& r) { return summary_line(r.counts()); }
+// "renderer key llvmpipe-256-avx512-mesa22.3.6: 2 of 42 cases judged by a keyed baseline or tolerance".
+std::string baseline_summary_line(const RunResults& r);
 
 // Prints case lines to `out` as cases finish; while a case runs and `out` is
 // a terminal (isatty) it shows "[ 3/10] suite/name" on a line it rewrites,

@@ -138,6 +138,11 @@ void case_section(Page& p, const CaseResult& c, int index) {
   p.close("h2");
   if (!c.message.empty()) p.element("p", c.message, {{"class", "message"}});
   if (const std::string b = baseline_text(c); !b.empty()) p.element("p", "baseline: " + b, {{"class", "baseline"}});
+  if (!c.adjustments.empty()) {
+    p.open("ul", {{"class", "warnings"}});
+    for (const std::string& a : c.adjustments) p.element("li", "changed: " + a);
+    p.close("ul");
+  }
   if (!c.warnings.empty()) {
     p.open("ul", {{"class", "warnings"}});
     for (const std::string& w : c.warnings) p.element("li", "warning: " + w);

@@ -87,6 +87,7 @@ json to_json(const CaseResult& c) {
   if (c.metrics) j["metrics"] = to_json(*c.metrics);
   if (!c.baseline.empty()) j["baseline"] = {{"file", c.baseline}, {"renderer_key", c.baseline_key}};
   if (!c.tolerance_key.empty()) j["tolerance_key"] = c.tolerance_key;
+  if (!c.adjustments.empty()) j["adjustments"] = c.adjustments;
   j["warnings"] = c.warnings;
   if (!c.profile.empty()) j["profile"] = to_json(c.profile);
   return j;
@@ -282,7 +283,7 @@ CaseResult case_from(const Reader& r, const std::string& source, int version) {
     c.status = parse_status(status);
   } catch (const Error&) {
     throw Error(ExitCode::input, source + ": " + r.path("status") + ": unknown status '" + status +
-                                     "' (expected unchanged, pass, warn, fail, missing-reference or error)");
+                                     "' (expected unchanged, pass, skip, warn, flaky, fail, missing-reference or error)");
   }
   c.message = r.string_or("message", "");
   if (r.has("tolerance")) c.tolerance = tolerance_from(r.object("tolerance"));
@@ -296,6 +297,7 @@ CaseResult case_from(const Reader& r, const std::string& source, int version) {
     c.baseline_key = b.string_or("renderer_key", "");
   }
   c.tolerance_key = r.string_or("tolerance_key", "");
+  if (r.has("adjustments")) c.adjustments = r.string_list("adjustments");
   c.render_ms = r.has("render_ms") ? r.number("render_ms") : 0.0;
   c.compare_ms = r.has("compare_ms") ? r.number("compare_ms") : 0.0;
   if (r.has("profile")) c.profile = stages_from(r, "profile", source);

@@ -28,7 +28,7 @@ void fill(pugi::xml_document& doc, const RunResults& results) {
   for (const CaseResult& c : results.cases) {
     failures += c.status == Status::fail || c.status == Status::missing_reference;
     errors += c.status == Status::error;
-    skipped += c.status == Status::unchanged;
+    skipped += c.status == Status::unchanged || c.status == Status::skip;
     seconds += (c.render_ms + c.compare_ms) / 1000.0;
   }
   const std::string name = results.suite.empty() ? "gooch" : results.suite;
@@ -60,11 +60,17 @@ void fill(pugi::xml_document& doc, const RunResults& results) {
     tc.append_attribute("name") = c.name.c_str();
     tc.append_attribute("time") = (c.render_ms + c.compare_ms) / 1000.0;
     const std::string details = metrics_text(c);
-    if (!c.baseline.empty()) {
-      // Which baseline the case was judged against (keyed or the default).
-      pugi::xml_node p = tc.append_child("properties").append_child("property");
-      p.append_attribute("name") = "baseline";
-      p.append_attribute("value") = baseline_text(c).c_str();
+    if (!c.baseline.empty() || !c.adjustments.empty()) {
+      // Which baseline the case was judged against (keyed or the default),
+      // and what was changed to run it here.
+      pugi::xml_node props = tc.append_child("properties");
+      const auto property = [&](const char* key, const std::string& value) {
+        pugi::xml_node p = props.append_child("property");
+        p.append_attribute("name") = key;
+        p.append_attribute("value") = value.c_str();
+      };
+      if (!c.baseline.empty()) property("baseline", baseline_text(c));
+      for (const std::string& a : c.adjustments) property("changed", a);
     }
     auto child = [&](const char* element) {
       pugi::xml_node n = tc.append_child(element);
@@ -78,6 +84,16 @@ void fill(pugi::xml_document& doc, const RunResults& results) {
       case Status::error: child("error"); break;
       case Status::unchanged: tc.append_child("skipped").append_attribute("message") = "unchanged since it last passed"; break;
       case Status::warn: tc.append_child("system-out").text() = ("warn: " + c.message + "\n" + details).c_str(); break;
+      case Status::skip: tc.append_child("skipped").append_attribute("message") = c.message.c_str(); break;
+      case Status::flaky: {
+        // Surefire's element for a test that failed and then passed on a rerun
+        // (Jenkins and GitLab read it); the test counts as passed.
+        pugi::xml_node f = tc.append_child("flakyFailure");
+        f.append_attribute("message") = c.message.c_str();
+        f.append_attribute("type") = "flaky";
+        if (!details.empty()) f.text() = details.c_str();
+        break;
+      }
       case Status::pass: break;
     }
     if (!c.warnings.empty()) {

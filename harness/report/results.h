@@ -63,6 +63,10 @@ struct CaseResult {
   // reference; harness/runner/renderer_key.h), and the key of the
   // tolerance_for entry used ("" for the case's own tolerance).
   std::string baseline, baseline_key, tolerance_key;
+  // What was changed to run the case on this renderer (the suite's
+  // `unsupported = "reduce_samples"`: "samples 4 -> 1 ..."): never silent,
+  // every report shows it.
+  std::vector<std::string> adjustments;
   // What a user should know before trusting the result, whatever its status
   // (e.g. the mesh's faces are wound inward: models/mesh_sanity.h). Every
   // report shows them; they do not change the status.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <set>
 #include <ctime>
 #include <fstream>
 #include <condition_variable>
@@ -13,6 +15,7 @@
 
 #include "harness/compare/flip.h"
 #include "harness/compare/image_compare.h"
+#include "harness/core/crash_guard.h"
 #include "harness/core/error.h"
 #include "harness/core/files.h"
 #include "harness/core/paths.h"
@@ -384,8 +387,8 @@ class CasePipeline {
  public:
   static constexpr std::size_t kPipelineDepth = 1;
 
-  CasePipeline(std::FILE* console, int cases, report::RunResults& run, bool worker)
-      : console_(console, cases), run_(run) {
+  CasePipeline(const RunOptions& options, int cases, report::RunResults& run, bool worker)
+      : options_(options), console_(options.console, cases), run_(run) {
     if (worker) worker_.emplace([this](std::stop_token stop) { work(stop); });
   }
   // A job not started yet is dropped (the run ends with an exception: a
@@ -402,7 +405,10 @@ class CasePipeline {
     worker_->join();
   }
 
-  void start(const std::string& case_id) { console_.start(case_id); }
+  void start(const std::string& case_id, const std::string& case_name) {
+    console_.start(case_id);
+    if (options_.on_case_start) options_.on_case_start(case_name);
+  }
   // A result known now (unchanged, or an error before finishing).
   void done(report::CaseResult result) {
     drain();
@@ -431,6 +437,7 @@ class CasePipeline {
  private:
   void report(report::CaseResult r) {
     console_.finish(r);
+    if (options_.on_case_result) options_.on_case_result(r);
     run_.cases.push_back(std::move(r));
   }
   void report_first() {
@@ -455,7 +462,7 @@ class CasePipeline {
       task();  // what the job throws goes to its future
     }
   }
-
+  const RunOptions& options_;
   report::ConsoleProgress console_;
   report::RunResults& run_;
   std::deque<std::future<report::CaseResult>> pending_;  // the main thread's, in case order
@@ -553,11 +560,83 @@ struct ResolvedCase {
   suite::CaseSpec spec;
   fs::path bless_target;
   std::string baseline_key, tolerance_key;
+  std::vector<std::string> adjustments;  // what was changed to run it here
+  std::string not_run;                   // why it is not run, with not_run_status
+  Status not_run_status = Status::pass;
 };
 
+// What keeps `spec` from running as written on this context, or "": the
+// sample count, and what the case requires.
+std::string unsupported_reason(const suite::CaseSpec& spec, const gl::ContextInfo& info) {
+  std::string why;
+  const auto add = [&](const std::string& s) { why += (why.empty() ? "" : "; ") + s; };
+  if (spec.samples > std::max(info.max_samples, 1)) {
+    add("samples " + std::to_string(spec.samples) + " exceeds GL_MAX_SAMPLES " + std::to_string(info.max_samples));
+  }
+  const suite::Requirements& req = spec.requires_gl;
+  if (req.gl_major * 10 + req.gl_minor > info.gl_major * 10 + info.gl_minor) {
+    add("needs GL " + std::to_string(req.gl_major) + "." + std::to_string(req.gl_minor) + ", the context has " +
+        std::to_string(info.gl_major) + "." + std::to_string(info.gl_minor));
+  }
+  for (const std::string& e : req.extensions) {
+    if (!info.has_extension(e)) add("needs " + e + ", which the context lacks");
+  }
+  return why;
+}
+
+// The suite's policy for a case this renderer cannot run as written.
+void apply_unsupported_policy(ResolvedCase& c, const suite::CaseSpec& original, const std::string& key,
+                              const gl::ContextInfo& info, const RunOptions& options) {
+  const std::string why = unsupported_reason(original, info);
+  if (why.empty()) return;
+  const std::string policy = std::string("unsupported = \"") + suite::to_string(original.unsupported) + "\"";
+  const bool only_samples = unsupported_reason([&] {
+                              suite::CaseSpec s = original;
+                              s.samples = 1;
+                              return s;
+                            }(), info).empty();
+  switch (original.unsupported) {
+    case suite::UnsupportedPolicy::skip:
+      c.not_run = "skipped on " + key + ": " + why + " (" + policy + ")";
+      c.not_run_status = Status::skip;
+      return;
+    case suite::UnsupportedPolicy::reduce_samples:
+      if (only_samples) {
+        int samples = 1;
+        for (int s : {4, 2, 1}) {
+          if (s <= original.samples && s <= std::max(info.max_samples, 1)) {
+            samples = s;
+            break;
+          }
+        }
+        c.spec.samples = samples;
+        c.adjustments.push_back("samples " + std::to_string(original.samples) + " -> " + std::to_string(samples) +
+                                ": GL_MAX_SAMPLES is " + std::to_string(info.max_samples) + " on " + key + " (" +
+                                policy + "); judged only by a keyed baseline");
+        return;
+      }
+      [[fallthrough]];
+    case suite::UnsupportedPolicy::error:
+      c.not_run = "cannot run as written on " + key + ": " + why + " (" + policy + "; the suite may say " +
+                  "unsupported = \"skip\" or \"reduce_samples\")";
+      c.not_run_status = Status::error;
+      return;
+  }
+  (void)options;
+}
+
+// `info`: the context's, or null where none was opened (check --images:
+// nothing renders, so nothing is unsupported).
 ResolvedCase resolve_for_renderer(const suite::CaseSpec& original, const std::string& running,
-                                  const RunOptions& options) {
-  ResolvedCase c{original, original.reference, "", ""};
+                                  const gl::ContextInfo* info, const RunOptions& options) {
+  ResolvedCase c{original, original.reference, "", "", {}, "", Status::pass};
+  if (info) apply_unsupported_policy(c, original, running, *info, options);
+  const bool reduced = !c.adjustments.empty();
+  if (reduced && options.mode == Mode::bless && !options.bless_for_renderer) {
+    c.not_run = "a plain bless never writes a default reference from a render with fewer samples (" +
+                c.adjustments.front() + "); bless --for-renderer writes its keyed baseline";
+    c.not_run_status = Status::error;
+  }
   if (options.against_truth || options.mode == Mode::render) return c;
   // bless --for-renderer judges as check would on a renderer of the key it writes.
   const std::string key = options.mode == Mode::bless && options.bless_for_renderer
@@ -569,6 +648,12 @@ ResolvedCase resolve_for_renderer(const suite::CaseSpec& original, const std::st
     const Baseline b = select_baseline(original.reference, key);
     c.spec.reference = b.path;
     c.baseline_key = b.key;
+    if (reduced && b.key.empty()) {
+      // A render with fewer samples is never judged by the default: only a
+      // keyed file (none yet: missing, and bless --for-renderer writes it).
+      c.spec.reference = keyed_reference(original.reference, key);
+      c.baseline_key = key;
+    }
   }
   if (const auto keyed = select_tolerance(original.tolerance_for, key)) {
     c.tolerance_key = keyed->first;
@@ -593,6 +678,7 @@ report::CaseResult new_case_result(const suite::Suite& suite, const ResolvedCase
     result.baseline_key = resolved.baseline_key;
     result.tolerance_key = resolved.tolerance_key;
   }
+  result.adjustments = resolved.adjustments;
   result.tolerance = options.against_truth ? spec.truth_tolerance : spec.tolerance;
   result.parameters = spec.describe();
   return result;
@@ -610,6 +696,62 @@ ReferenceSource stored_references() {
   };
 }
 
+namespace {
+
+// The test-only flaky hook: a magenta block in the middle of the image.
+void alter_for_test(ImageF& image) {
+  for (int y = image.height / 2 - 4; y < image.height / 2 + 4; ++y) {
+    for (int x = image.width / 2 - 4; x < image.width / 2 + 4; ++x) {
+      if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
+      for (int ch = 0; ch < std::min(image.channels, 3); ++ch) image.at(x, y, ch) = ch == 1 ? 0.0f : 1.0f;
+    }
+  }
+}
+
+// check --retries: each failing case rendered and judged again, up to
+// options.retries times; the first attempt that does not fail makes it
+// flaky. Nothing is written: the report keeps the failing attempt's images.
+void retry_failures(const std::vector<const suite::CaseSpec*>& cases, GlCaseRenderer& renderer,
+                    const RunOptions& options, const ReferenceSource& references, report::RunResults& run) {
+  for (std::size_t i = 0; i < cases.size() && i < run.cases.size(); ++i) {
+    report::CaseResult& r = run.cases[i];
+    const suite::CaseSpec& spec = *cases[i];
+    if (r.status != Status::fail || r.name != spec.name) continue;
+    const std::string first = r.message;
+    std::string verdicts = "fail";
+    for (int attempt = 2; attempt <= options.retries + 1; ++attempt) {
+      if (options.on_case_start) options.on_case_start(spec.name);
+      Status verdict = Status::fail;
+      try {
+        ImageF actual = [&] {
+          const crash::Scope guard("rendering case " + r.id() + " again (--retries)", ExitCode::case_error);
+          return renderer.render(spec);
+        }();
+        ImageF expected;
+        std::string label;
+        if (references(spec, expected, label)) {
+          const compare::Tolerance& tolerance = options.against_truth ? spec.truth_tolerance : spec.tolerance;
+          verdict = report::to_status(compare::judge(compare::compare_images(actual, expected, tolerance), tolerance));
+        }
+      } catch (const Error& e) {
+        if (e.code() == ExitCode::output) throw;
+        verdict = Status::error;
+      }
+      verdicts += std::string(", ") + to_string(verdict);
+      if (verdict == Status::pass || verdict == Status::warn) {
+        r.status = Status::flaky;
+        r.message = "flaky: attempts " + verdicts + " (first: " + first + ")";
+        break;
+      }
+    }
+    if (r.status == Status::fail) r.message += " (attempts " + verdicts + ")";
+    std::fprintf(options.console, "%s\n", report::case_line(r).c_str());
+    if (options.on_case_result) options.on_case_result(r);
+  }
+}
+
+}  // namespace
+
 std::vector<const suite::CaseSpec*> run_cases(const suite::Suite& suite, const RunOptions& options) {
   std::vector<const suite::CaseSpec*> cases = suite::select_cases(suite, options.case_glob);
   if (cases.empty()) {
@@ -618,13 +760,16 @@ std::vector<const suite::CaseSpec*> run_cases(const suite::Suite& suite, const R
   if (options.shard_count > 1 || options.shard_index != 1) {
     cases = suite::shard_cases(cases, options.shard_index, options.shard_count);
   }
+  if (!options.only_cases.empty()) {
+    const std::set<std::string> only(options.only_cases.begin(), options.only_cases.end());
+    std::erase_if(cases, [&](const suite::CaseSpec* c) { return !only.count(c->name); });
+  }
   return cases;
 }
 
 report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer, const RunOptions& options,
                              const ReferenceSource& references) {
   const std::vector<const suite::CaseSpec*> selected = run_cases(suite, options);
-  prepare_run(suite, selected, renderer, options);
   // check --images opens no GL context (nothing renders): its provenance
   // says where the images came from instead of naming this machine's GL,
   // and its renderer key is empty (the images' renderer is not known here),
@@ -642,9 +787,18 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   // Each case as this renderer judges it; the pointers stay valid for the run.
   std::vector<ResolvedCase> resolved;
   resolved.reserve(selected.size());
-  for (const suite::CaseSpec* c : selected) resolved.push_back(resolve_for_renderer(*c, provenance.renderer_key, options));
-  std::vector<const suite::CaseSpec*> cases;
-  for (const ResolvedCase& c : resolved) cases.push_back(&c.spec);
+  for (const suite::CaseSpec* c : selected) {
+    resolved.push_back(resolve_for_renderer(*c, provenance.renderer_key,
+                                            renderer.has_context() ? &renderer.context().info() : nullptr, options));
+  }
+  std::vector<const suite::CaseSpec*> cases, runnable;
+  for (const ResolvedCase& c : resolved) {
+    cases.push_back(&c.spec);
+    if (c.not_run.empty()) runnable.push_back(&c.spec);
+  }
+  // Only what will render is prepared (a user shader this GL cannot compile
+  // would end the run before a case is skipped).
+  prepare_run(suite, runnable, renderer, options);
   report::RunResults run = new_run(suite, options, provenance);
   IncrementalState incremental(options);
   // The report's images are made durable in batches (files.h: one syncfs
@@ -668,7 +822,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   }
   const RunShared shared{suite, options, references, provenance, report_images, prefetch};
   {
-    CasePipeline pipeline(options.console, int(cases.size()), run, options.pipeline);
+    CasePipeline pipeline(options, int(cases.size()), run, options.pipeline);
     for (std::size_t index = 0; index < cases.size(); ++index) {
       const suite::CaseSpec& spec = *cases[index];
       const int case_index = int(index);
@@ -677,7 +831,14 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
       if (options.explain) {
         std::fprintf(options.console, "%s:\n%s", spec.name.c_str(), renderer.plan(spec).describe().c_str());
       }
-      pipeline.start(result.id());
+      pipeline.start(result.id(), spec.name);
+      if (!resolved[index].not_run.empty()) {
+        // The suite's policy for what this renderer cannot run: skip or error, with the reason.
+        result.status = resolved[index].not_run_status;
+        result.message = resolved[index].not_run;
+        pipeline.done(std::move(result));
+        continue;
+      }
       if (incremental.unchanged(spec, renderer)) {
         result.status = Status::unchanged;
         result.message = "inputs and reference unchanged since it last passed";
@@ -689,7 +850,11 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
       const bool from_files = !options.images_dir.empty();
       std::optional<ImageF> image;
       result = as_case_result(std::move(result), &report::CaseResult::render_ms, [&](report::CaseResult& r) {
+        const crash::Scope guard("rendering case " + r.id() + " (" + provenance.renderer_key + ")",
+                                 ExitCode::case_error);
+        if (spec.name == options.test_crash_case) std::raise(SIGSEGV);  // test-only: a driver crash
         image = from_files ? read_case_image(options.images_dir, spec) : renderer.render(spec);
+        if (spec.name == options.test_flaky_case) alter_for_test(*image);
         if (!from_files) r.warnings = renderer.case_warnings(spec);  // the mesh loaded (and cached) by the render
       });
       if (!image) {
@@ -702,16 +867,14 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
     }
     pipeline.drain();
   }
+  if (options.retries > 0 && options.mode == Mode::check && options.images_dir.empty()) {
+    retry_failures(cases, renderer, options, references, run);
+  }
   report_images.commit();
   incremental.save(run.cases);
   std::fprintf(options.console, "%s\n", report::summary_line(run).c_str());
   if (options.mode != Mode::render && !options.against_truth) {
-    const auto keyed = std::count_if(resolved.begin(), resolved.end(), [](const ResolvedCase& c) {
-      return !c.baseline_key.empty() || !c.tolerance_key.empty();
-    });
-    std::fprintf(options.console, "renderer key %s: %zd of %zu cases %s a keyed baseline or tolerance\n",
-                 provenance.renderer_key.c_str(), std::ptrdiff_t(keyed), resolved.size(),
-                 options.mode == Mode::bless ? "wrote or judged by" : "judged by");
+    std::fprintf(options.console, "%s\n", report::baseline_summary_line(run).c_str());
   }
   return run;
 }

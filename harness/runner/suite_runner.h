@@ -54,6 +54,24 @@ struct RunOptions {
   // a case that passes against the baseline check would pick is kept.
   // nullopt: a plain bless, which writes the default references.
   std::optional<std::string> bless_for_renderer;
+  // check --retries N: a failing case is rendered and compared again, up to
+  // N times, in the same context (GL state is set per case, and llvmpipe
+  // renders a case bit for bit alike every time), after the other cases;
+  // `flaky` when a retry's verdict is not a failure (its first, failing
+  // images stay in the report), still `fail` when every attempt fails.
+  int retries = 0;
+  // Test-only hooks (the hidden options --test-crash-case and
+  // --test-flaky-case; README, "Test-only options"): SIGSEGV raised inside
+  // that case's render; that case's first render altered (a magenta block),
+  // its retries not.
+  std::string test_crash_case, test_flaky_case;
+  // Only these cases (exact names) of those the globs and shard select: the
+  // children of an isolated run (isolated_run.h). Empty: all of them.
+  std::vector<std::string> only_cases;
+  // Called on the rendering thread as a case starts (also for each retry)
+  // and when its result is final, in case order.
+  std::function<void(const std::string& case_name)> on_case_start;
+  std::function<void(const report::CaseResult&)> on_case_result;
   bool write_all_images = false;        // check: write the actual image of passing cases too
   bool explain = false;                 // print each case's render plan
   bool against_truth = false;           // check: judge with each case's truth_tolerance

@@ -92,6 +92,30 @@ inline compare::Tolerance truth_tolerance_default() {
   return t;
 }
 
+// What check does with a case that cannot run as written on the renderer
+// it meets (more MSAA samples than GL_MAX_SAMPLES, a GL version or an
+// extension it lacks): docs/suite-format.md, "Cases a renderer cannot run".
+enum class UnsupportedPolicy {
+  error,           // the case's error (exit 4), naming what is missing
+  skip,            // status `skip` with the reason (exit 0 if nothing is worse)
+  reduce_samples,  // render with the most samples the renderer has, judged only by a keyed baseline
+};
+const char* to_string(UnsupportedPolicy p);
+
+// What a case needs of the GL context beyond what gooch itself needs.
+struct Requirements {
+  int gl_major = 0, gl_minor = 0;       // 0.0: any
+  std::vector<std::string> extensions;  // "GL_ARB_..."
+  bool any() const { return gl_major > 0 || !extensions.empty(); }
+  bool operator==(const Requirements&) const = default;
+  template <typename F>
+  void visit(F&& f) const {
+    f("gl_major", gl_major);
+    f("gl_minor", gl_minor);
+    f("extensions", extensions);
+  }
+};
+
 struct CaseSpec {
   std::string name;
   std::string caption;  // for reports and figure sheets
@@ -114,6 +138,8 @@ struct CaseSpec {
   // Tolerances for renderers whose key starts with the map's key
   // (harness/runner/renderer_key.h): the longest match replaces `tolerance`.
   std::map<std::string, compare::Tolerance> tolerance_for;
+  UnsupportedPolicy unsupported = UnsupportedPolicy::error;
+  Requirements requires_gl;
   // The user's own shader draws the surface instead of the built-in model's
   // GLSL (docs/suite-format.md, "Your own shader"); `lighting` is then what
   // it is expected to compute, which the ground truth renders.
@@ -152,6 +178,8 @@ struct CaseSpec {
     // of the cases without stay what they were.
     if (shader) f("shader", *shader);
     if (!tolerance_for.empty()) f("tolerance_for", tolerance_for);
+    if (unsupported != UnsupportedPolicy::error) f("unsupported", unsupported);
+    if (requires_gl.any()) f("requires", requires_gl);
   }
 };
 

@@ -644,6 +644,40 @@ void apply_case_table(const toml::table& t, const fs::path& file, const fs::path
     }
     k.finish();
   }
+  if (auto s = r.string("unsupported", {"error", "skip", "reduce_samples"})) {
+    c.unsupported = *s == "skip" ? UnsupportedPolicy::skip
+                    : *s == "reduce_samples" ? UnsupportedPolicy::reduce_samples
+                                             : UnsupportedPolicy::error;
+  }
+  if (const toml::table* req = r.table("requires")) {
+    Reader q(*req, r.file(), r.where() + ": requires");
+    if (const toml::node* n = q.node("gl")) {
+      const auto v = n->value_exact<std::string>();
+      int major = 0, minor = 0;
+      char tail = 0;
+      if (!v || std::sscanf(v->c_str(), "%d.%d%c", &major, &minor, &tail) != 2 || major < 1 || major > 9 ||
+          minor < 0 || minor > 9) {
+        q.fail(n, "gl", "expected a GL version as \"MAJOR.MINOR\" (e.g. \"4.5\")");
+      }
+      c.requires_gl.gl_major = major;
+      c.requires_gl.gl_minor = minor;
+    }
+    if (const toml::node* n = q.node("extensions")) {
+      const toml::array* a = n->as_array();
+      if (!a) q.fail(n, "extensions", std::string("expected an array of extension names, got ") + Reader::type_name(*n));
+      c.requires_gl.extensions.clear();
+      for (const toml::node& e : *a) {
+        const auto name = e.value_exact<std::string>();
+        if (!name || name->rfind("GL_", 0) != 0 || name->size() > 128 ||
+            name->find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") !=
+                std::string::npos) {
+          q.fail(&e, "extensions", "expected extension names such as \"GL_ARB_sample_shading\"");
+        }
+        c.requires_gl.extensions.push_back(*name);
+      }
+    }
+    q.finish();
+  }
   if (auto s = r.string("reference")) {
     if (fs::path(*s).filename().string().find('@') != std::string::npos) {
       r.fail(t.get("reference"), "reference",
@@ -768,6 +802,15 @@ models::ProceduralParams procedural_params(const ModelSpec& model) {
   return params;
 }
 
+const char* to_string(UnsupportedPolicy p) {
+  switch (p) {
+    case UnsupportedPolicy::error: return "error";
+    case UnsupportedPolicy::skip: return "skip";
+    case UnsupportedPolicy::reduce_samples: return "reduce_samples";
+  }
+  return "?";
+}
+
 std::string ModelSpec::describe() const {
   if (!file.empty()) return file.string() + (fix_winding ? " (fix_winding)" : "");
   std::string s = "procedural:" + procedural;
@@ -812,6 +855,14 @@ std::map<std::string, std::string> CaseSpec::describe() const {
       },
       lighting);
   d["lighting.per_vertex"] = per_vertex ? "true" : "false";
+  if (unsupported != UnsupportedPolicy::error) d["unsupported"] = to_string(unsupported);
+  if (requires_gl.any()) {
+    std::string req = requires_gl.gl_major ? "GL " + std::to_string(requires_gl.gl_major) + "." +
+                                                 std::to_string(requires_gl.gl_minor)
+                                           : "";
+    for (const std::string& e : requires_gl.extensions) req += (req.empty() ? "" : ", ") + e;
+    d["requires"] = req;
+  }
   d["lighting.srgb_output"] = srgb_output ? "true" : "false";
   d["edges"] = std::string(edges.silhouettes ? "silhouettes " : "") + (edges.boundaries ? "boundaries " : "") +
                (edges.creases ? "creases " : "") + "widths " + Reader::fmt(edges.silhouette_width) + "/" +

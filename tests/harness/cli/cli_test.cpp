@@ -246,15 +246,15 @@ TEST_F(GlUserShaderCheck, ChangingAnIncludedFileRendersTheCaseAgain) {
   ASSERT_EQ(r.code, 0) << r.err << r.out;
   r = check("--incremental");
   ASSERT_EQ(r.code, 0) << r.err << r.out;
-  EXPECT_NE(r.out.find("SKIP  user-shaders/world-point-lights"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("SKIP  user-shaders/eye-directional"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SAME  user-shaders/world-point-lights"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SAME  user-shaders/eye-directional"), std::string::npos) << r.out;
   // A comment in the world shader's included lighting file: only that case renders again.
   write("shaders/world/lighting.glsl", read("shaders/world/lighting.glsl") + "// edited\n");
   r = check("--incremental");
   ASSERT_EQ(r.code, 0) << r.err << r.out;
-  EXPECT_EQ(r.out.find("SKIP  user-shaders/world-point-lights"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("SAME  user-shaders/world-point-lights"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("PASS  user-shaders/world-point-lights"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("SKIP  user-shaders/eye-directional"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SAME  user-shaders/eye-directional"), std::string::npos) << r.out;
 }
 
 

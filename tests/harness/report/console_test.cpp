@@ -90,3 +90,47 @@ TEST(Console, ProgressOnlyOnATerminal) {
 
 }  // namespace
 }  // namespace gooch::report
+
+namespace gooch::report {
+namespace {
+
+TEST(Console, SkipAndFlakyHaveTheirLabelsAndAreCountedWhereThereAreSome) {
+  EXPECT_STREQ(status_label(Status::skip), "SKIP");
+  EXPECT_STREQ(status_label(Status::flaky), "FLAKY");
+  EXPECT_STREQ(status_label(Status::unchanged), "SAME");
+  RunResults run;
+  for (Status s : {Status::pass, Status::flaky, Status::skip, Status::skip}) {
+    CaseResult c;
+    c.status = s;
+    run.cases.push_back(c);
+  }
+  EXPECT_EQ(summary_line(run), "1 passed, 0 failed, 0 warned, 0 missing references, 0 errors, 0 unchanged, 1 flaky, 2 skipped");
+  // The worst status decides the exit code: flaky as warn, skip as pass.
+  EXPECT_EQ(run.worst(), Status::flaky);
+  EXPECT_EQ(exit_code(Status::flaky), ExitCode::warn);
+  EXPECT_EQ(exit_code(Status::skip), ExitCode::ok);
+  EXPECT_EQ(worst(Status::skip, Status::warn), Status::warn);
+  EXPECT_EQ(worst(Status::flaky, Status::fail), Status::fail);
+  EXPECT_EQ(worst(Status::pass, Status::skip), Status::skip);
+  EXPECT_EQ(parse_status("flaky"), Status::flaky);
+  EXPECT_EQ(parse_status("skip"), Status::skip);
+}
+
+TEST(Console, WhatWasChangedFollowsTheCaseLine) {
+  CaseResult c;
+  c.suite = "paper";
+  c.name = "sphere";
+  c.adjustments = {"samples 4 -> 1: GL_MAX_SAMPLES is 1"};
+  std::FILE* f = std::tmpfile();
+  ConsoleProgress progress(f, 1, false);
+  progress.finish(c);
+  std::rewind(f);
+  char buf[512] = {};
+  const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  EXPECT_NE(std::string(buf, n).find("\n      changed: samples 4 -> 1: GL_MAX_SAMPLES is 1\n"), std::string::npos)
+      << std::string(buf, n);
+}
+
+}  // namespace
+}  // namespace gooch::report

@@ -56,3 +56,35 @@ TEST(Junit, ParsesAndCountsMatch) {
 
 }  // namespace
 }  // namespace gooch::report
+
+namespace gooch::report {
+namespace {
+
+TEST(Junit, SkipIsSkippedAndFlakyIsAFlakyFailureThatPasses) {
+  RunResults run;
+  CaseResult skipped, flaky;
+  skipped.name = "a";
+  skipped.status = Status::skip;
+  skipped.message = "skipped on softpipe-mesa22.3.6: samples 4 exceeds GL_MAX_SAMPLES 1";
+  flaky.name = "b";
+  flaky.status = Status::flaky;
+  flaky.message = "flaky: attempts fail, pass";
+  flaky.adjustments = {"samples 4 -> 1"};
+  run.cases = {skipped, flaky};
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(junit_xml(run).c_str()));
+  const pugi::xml_node suite = doc.child("testsuites").child("testsuite");
+  EXPECT_EQ(suite.attribute("skipped").as_int(), 1);
+  EXPECT_EQ(suite.attribute("failures").as_int(), 0);
+  EXPECT_EQ(suite.attribute("errors").as_int(), 0);
+  const pugi::xml_node a = suite.find_child_by_attribute("testcase", "name", "a");
+  EXPECT_STREQ(a.child("skipped").attribute("message").value(), skipped.message.c_str());
+  const pugi::xml_node b = suite.find_child_by_attribute("testcase", "name", "b");
+  EXPECT_STREQ(b.child("flakyFailure").attribute("message").value(), flaky.message.c_str());
+  EXPECT_FALSE(b.child("failure"));
+  EXPECT_STREQ(b.child("properties").find_child_by_attribute("property", "name", "changed").attribute("value").value(),
+               "samples 4 -> 1");
+}
+
+}  // namespace
+}  // namespace gooch::report

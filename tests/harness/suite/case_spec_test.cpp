@@ -17,7 +17,7 @@ TEST(CaseFields, VisitNamesEveryFieldOfEveryCaseStruct) {
     const CaseSpec s;
     [[maybe_unused]] const auto& [name, caption, model, transform, camera, light, lighting, has_lighting, per_vertex,
                                   srgb_output, edges, width, height, samples, color_format, background, tolerance,
-                                  truth_tolerance, reference, tolerance_for, shader] = s;
+                                  truth_tolerance, reference, tolerance_for, unsupported, requires_gl, shader] = s;
     // `shader` and `tolerance_for` are visited only where a case has them
     // (its hash stays as before otherwise).
     EXPECT_EQ(visited_field_count(s), 19);
@@ -26,6 +26,9 @@ TEST(CaseFields, VisitNamesEveryFieldOfEveryCaseStruct) {
     EXPECT_EQ(visited_field_count(with), 20);
     with.tolerance_for["softpipe"] = {};
     EXPECT_EQ(visited_field_count(with), 21);
+    with.unsupported = UnsupportedPolicy::skip;
+    with.requires_gl.gl_major = 4;
+    EXPECT_EQ(visited_field_count(with), 23);
   }
   {
     const scene::UserShaderSpec s;
