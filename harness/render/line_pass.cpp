@@ -9,9 +9,34 @@ namespace gooch::render {
 
 using namespace gooch::gl;
 
+namespace {
+
+// The line program's stages as this context takes them: GLSL 4.00 for
+// gl_SamplePosition (per-sample shading), or, on a GL 3.3 context without
+// ARB_sample_shading (Mesa's softpipe), GLSL 3.30 testing the pixel centre,
+// which is the one sample of a single-sampled target; the suite runner does
+// not draw lines into a multisampled target there (lines_need_sample_shading).
+std::string line_stage(const char* path) {
+  if (!lines_have_sample_shading()) {
+    std::string text = compose_shader(path, {"GOOCH_PIXEL_CENTRE_ONLY"});
+    const std::string v400 = "#version 400 core", v330 = "#version 330 core";
+    if (const std::size_t at = text.find(v400); at != std::string::npos) text.replace(at, v400.size(), v330);
+    return text;
+  }
+  return compose_shader(path);
+}
+
+}  // namespace
+
+bool lines_have_sample_shading() {
+  GLint major = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  return major >= 4;
+}
+
 LinePass::LinePass()
-    : program_({"lines", compose_shader("harness/render/shaders/lines.vert"),
-                compose_shader("harness/render/shaders/lines.geom"), compose_shader("harness/render/shaders/lines.frag")}) {
+    : program_({"lines", line_stage("harness/render/shaders/lines.vert"), line_stage("harness/render/shaders/lines.geom"),
+                line_stage("harness/render/shaders/lines.frag")}) {
   vao_ = gl::VertexArray::create();
   vertices_ = gl::Buffer::create();
   glBindVertexArray(vao_.id());

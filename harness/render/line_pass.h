@@ -48,6 +48,11 @@ struct LineStyle {
   double depth_bias = 0.004;      // fraction of (far - near), in linear view depth
 };
 
+// Whether the current context shades per sample (GL 4.0): the line pass's
+// coverage test then runs at each MSAA sample; without (GL 3.3, Mesa's
+// softpipe) it tests the pixel centre, which is right only single-sampled.
+bool lines_have_sample_shading();
+
 class LinePass {
  public:
   // Its program, vertex array, buffer, and the depth copy's texture and

@@ -581,6 +581,12 @@ std::string unsupported_reason(const suite::CaseSpec& spec, const gl::ContextInf
   for (const std::string& e : req.extensions) {
     if (!info.has_extension(e)) add("needs " + e + ", which the context lacks");
   }
+  // Edge lines test coverage per sample (GLSL 4.00's gl_SamplePosition);
+  // a GL 3.3 context draws them single-sampled only (render/line_pass.h).
+  if (spec.samples > 1 && info.gl_major < 4 && plan_case(spec).lines()) {
+    add("edge lines at " + std::to_string(spec.samples) + " samples need per-sample shading (GL 4.0), the context has " +
+        std::to_string(info.gl_major) + "." + std::to_string(info.gl_minor));
+  }
   return why;
 }
 

@@ -25,8 +25,14 @@ float linear_depth(float window_depth) {
 
 void main() {
   // gl_SamplePosition turns on per-sample shading: the test is made at each
-  // sample point (the pixel centre without MSAA).
+  // sample point (the pixel centre without MSAA). GL 3.3 has no per-sample
+  // shading (softpipe): there the pass runs only single-sampled
+  // (line_pass.h), where the one sample is the pixel centre.
+#ifdef GOOCH_PIXEL_CENTRE_ONLY
+  vec2 p = floor(gl_FragCoord.xy) + vec2(0.5);
+#else
   vec2 p = floor(gl_FragCoord.xy) + gl_SamplePosition;
+#endif
   vec2 d = g_end - g_start;
   float len2 = dot(d, d);
   float s = len2 > 0.0 ? clamp(dot(p - g_start, d) / len2, 0.0, 1.0) : 0.0;
