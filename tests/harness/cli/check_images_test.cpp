@@ -160,6 +160,8 @@ TEST(CheckImagesWithoutGl, JudgesImagesOnAMachineWithNoGlBackend) {
   int copied = 0;
   for (const fs::directory_entry& e : fs::directory_iterator(paper)) {
     if (e.path().extension() != ".png") continue;
+    // <case>@<key>.png are keyed baselines (softpipe's), not the default references.
+    if (e.path().filename().string().find('@') != std::string::npos) continue;
     fs::copy_file(e.path(), images / e.path().filename());
     ++copied;
   }
