@@ -182,14 +182,23 @@ int run_compare(const CompareOptions& o) {
   const compare::CompareResults r = compare::compare_images(test, reference, tolerance, want_flip ? &flip_map : nullptr);
   std::string why;
   const compare::Verdict verdict = compare::judge(r, tolerance, &why);
+  // The output images are made and encoded on a second thread while this
+  // one summarises FLIP (its weighted percentiles sort the map): on a
+  // 1024x1024 pair the two take about as long.
+  WriteOptions png;
+  png.png_compression = 1;      // outputs for a person to look at: speed over size
+  png.png_row_filters = false;  // 5-10x faster to encode; the magma map comes out smaller too
+  std::future<void> outputs = std::async(std::launch::async, [&] {
+    if (!o.diff.empty()) write_image(o.diff, compare::difference_image(test, reference, o.diff_scale), png);
+    if (!o.mask.empty()) write_image(o.mask, compare::error_mask(test, reference, tolerance), png);
+    // 8-bit RGB, as NVIDIA's tool writes its map (and as to_8bit(magma(map)) would round it).
+    if (!o.flip_map.empty()) write_image(o.flip_map, compare::magma_8bit(flip_map), png);
+  });
+  // Should this throw, the future's destructor joins the worker (std::async)
+  // before the images it reads go away.
   std::optional<compare::FlipSummary> flip;
   if (want_flip) flip = compare::summarize_flip(flip_map);
-
-  WriteOptions png;
-  png.png_compression = 1;  // outputs for a person to look at: speed over size
-  if (!o.diff.empty()) write_image(o.diff, compare::difference_image(test, reference, o.diff_scale), png);
-  if (!o.mask.empty()) write_image(o.mask, compare::error_mask(test, reference, tolerance), png);
-  if (!o.flip_map.empty()) write_image(o.flip_map, compare::magma(flip_map), png);
+  outputs.get();  // a write that failed is the command's error (exit 7), before anything is printed
 
   const int channels = rgba ? 4 : 3;
   if (o.json) {

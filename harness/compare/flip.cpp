@@ -396,18 +396,44 @@ std::vector<double> flip_weighted_percentiles(const ImageF& map, const std::vect
 
 double flip_weighted_percentile(const ImageF& map, double p) { return flip_weighted_percentiles(map, {p}).front(); }
 
-ImageF magma(const ImageF& map) {
-  static const float table[256][3] = {
+namespace {
+
+const float kMagma[256][3] = {
 #include "harness/compare/magma_table.inc"
-  };
+};
+
+// The table entry of a FLIP value: truncated, not rounded, as the reference
+// FLIP code indexes its table: entry k covers [k/255, (k+1)/255), and only 1
+// itself reaches 255 (NaN reads as 1).
+inline int magma_index(float v) {
+  v = v == v ? std::clamp(v, 0.0f, 1.0f) : 1.0f;
+  return int(v * 255.0f);
+}
+
+}  // namespace
+
+ImageF magma(const ImageF& map) {
   ImageF out(map.width, map.height, 4, 1.0f);
   for (std::size_t p = 0; p < std::size_t(map.width) * std::size_t(map.height); ++p) {
-    float v = map.pixels[p * std::size_t(map.channels)];
-    v = v == v ? std::clamp(v, 0.0f, 1.0f) : 1.0f;
-    // Truncated, not rounded, as the reference FLIP code indexes its table:
-    // entry k covers [k/255, (k+1)/255), and only 1 itself reaches 255.
-    const float* c = table[int(v * 255.0f)];
+    const float* c = kMagma[magma_index(map.pixels[p * std::size_t(map.channels)])];
     for (int k = 0; k < 3; ++k) out.pixels[p * 4 + std::size_t(k)] = c[k];
+  }
+  return out;
+}
+
+Image8 magma_8bit(const ImageF& map) {
+  // The float table through to_8bit's rounding, once.
+  static const auto table = [] {
+    ImageF entries(256, 1, 3);
+    for (int i = 0; i < 256; ++i) {
+      for (int k = 0; k < 3; ++k) entries.pixels[std::size_t(i * 3 + k)] = kMagma[i][k];
+    }
+    return to_8bit(entries);
+  }();
+  Image8 out(map.width, map.height, 3);
+  for (std::size_t p = 0; p < std::size_t(map.width) * std::size_t(map.height); ++p) {
+    const std::uint8_t* c = &table.pixels[std::size_t(magma_index(map.pixels[p * std::size_t(map.channels)])) * 3];
+    for (std::size_t k = 0; k < 3; ++k) out.pixels[p * 3 + k] = c[k];
   }
   return out;
 }

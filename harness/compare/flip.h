@@ -64,6 +64,11 @@ std::vector<double> flip_weighted_percentiles(const ImageF& map, const std::vect
 // reads as 1): RGBA, alpha 1, 256 entries, entry floor(255 v) as in the
 // reference code.
 ImageF magma(const ImageF& map);
+// The same as 8-bit RGB, the image written as the map's PNG: each entry is
+// the float table's colour rounded as to_8bit rounds it, so
+// magma_8bit(map) is to_8bit(magma(map)) without its alpha, built without the
+// 16 bytes a pixel of float RGBA (its page faults cost more than the lookup).
+Image8 magma_8bit(const ImageF& map);
 
 // The parts of the colour pipeline, for tests that derive values by hand.
 namespace flip_detail {

@@ -225,12 +225,13 @@ CompareResults compare_images(const ImageF& actual, const ImageF& reference, con
   if (tolerance.wants_flip() || flip_map) {
     ImageF map = flip_error_map(actual, reference);
     r.flip_mean = flip_mean(map);
-    r.flip_p95 = flip_weighted_percentile(map, 95.0);
     r.flip_max = double(*std::max_element(map.pixels.begin(), map.pixels.end()));
-    if (tolerance.flip_percentile) {
-      const double p = tolerance.flip_percentile->first;
-      r.flip_percentile = std::pair{p, flip_weighted_percentile(map, p)};
-    }
+    // p95 and the tolerance's percentile from one sort of the map.
+    std::vector<double> ps = {95.0};
+    if (tolerance.flip_percentile) ps.push_back(tolerance.flip_percentile->first);
+    const std::vector<double> at = flip_weighted_percentiles(map, ps);
+    r.flip_p95 = at[0];
+    if (tolerance.flip_percentile) r.flip_percentile = std::pair{ps[1], at[1]};
     if (flip_map) *flip_map = std::move(map);
   }
   return r;

@@ -37,6 +37,12 @@ enum class PixelDepth { u8, u16, f16, f32 };
 struct WriteOptions {
   PixelDepth depth = PixelDepth::u8;  // PNG: u8/u16; EXR: f16/f32; TIFF: any
   int png_compression = 6;            // zlib level 0-9 (1 is ~3x faster than 6 and fine for reports)
+  // PNG row filters: libspng's per-row choice among all five (its default,
+  // and the smaller file for most images), or none: 5-10x faster to encode,
+  // and as small or smaller for flat synthetic images such as a FLIP map
+  // (1024x1024 magma map at level 1: about 20-35 ms and 143 KB unfiltered,
+  // 180-200 ms and 157 KB with the per-row choice).
+  bool png_row_filters = true;
   std::map<std::string, std::string> metadata;  // written as string attributes (e.g. provenance)
 };
 

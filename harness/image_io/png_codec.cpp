@@ -127,6 +127,7 @@ std::vector<unsigned char> encode_samples(const std::string& path, int width, in
   ihdr.color_type = color_type_for(path, channels);
   int err = spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
   if (err == 0) err = spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, std::clamp(options.png_compression, 0, 9));
+  if (err == 0 && !options.png_row_filters) err = spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_DISABLE_FILTERING);
   if (err == 0) err = spng_set_ihdr(ctx.get(), &ihdr);
   // Text chunks: "Software" and the caller's metadata, as tEXt (keywords
   // are 1-79 Latin-1 bytes; longer ones are cut, as OpenImageIO's writer did).

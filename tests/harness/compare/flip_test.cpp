@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -390,6 +392,28 @@ TEST(Flip, MagmaTruncatesToItsEntry) {
     EXPECT_EQ(rgb.at(0, 0, c), rgb.at(1, 0, c));
   }
   EXPECT_NE(rgb.at(0, 0, 0), rgb.at(2, 0, 0));
+}
+
+// The map's PNG is 8-bit RGB made straight from the table: every entry,
+// the clamped ends and NaN give what rounding the float map would.
+TEST(Flip, MagmaEightBitIsTheFloatMapRounded) {
+  ImageF map(256 + 4, 1, 1, 0.0f);
+  for (int k = 0; k < 256; ++k) map.pixels[std::size_t(k)] = (float(k) + 0.5f) / 255.0f;
+  map.pixels[256] = -0.25f;
+  map.pixels[257] = 1.0f;
+  map.pixels[258] = 7.0f;
+  map.pixels[259] = std::numeric_limits<float>::quiet_NaN();
+  const Image8 rgb = magma_8bit(map);
+  const Image8 rounded = to_8bit(magma(map));
+  ASSERT_EQ(rgb.channels, 3);
+  ASSERT_EQ(rgb.width, map.width);
+  std::set<int> colours;
+  for (int x = 0; x < map.width; ++x) {
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(int(rgb.at(x, 0, c)), int(rounded.at(x, 0, c))) << "pixel " << x << " channel " << c;
+    colours.insert(rgb.at(x, 0, 0) << 16 | rgb.at(x, 0, 1) << 8 | rgb.at(x, 0, 2));
+  }
+  EXPECT_GT(colours.size(), 240u);  // the entries differ: the table was read, not one colour
+  EXPECT_EQ(int(rgb.at(259, 0, 0)), int(rgb.at(257, 0, 0)));  // NaN reads as 1
 }
 
 // Timing printed for the record; no wall-clock assertion.

@@ -213,6 +213,39 @@ TEST(PngEncode, SixteenBitsRoundTripEveryCode) {
   EXPECT_EQ(wrong, 0);
 }
 
+// Row filters off (WriteOptions::png_row_filters, for the FLIP map) is
+// another encoding of the same pixels: both decode to every byte put in, and
+// the option reaches the encoder (a gradient, which per-row filters compress
+// differently, gives other bytes).
+TEST(PngEncode, RowFiltersOffIsLosslessAndReachesTheEncoder) {
+  Image8 img(64, 48, 3);
+  std::mt19937 rng(7);
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      img.at(x, y, 0) = std::uint8_t(4 * x);
+      img.at(x, y, 1) = std::uint8_t(5 * y);
+      img.at(x, y, 2) = std::uint8_t(rng() & 0x0F);
+    }
+  }
+  WriteOptions filtered, unfiltered;
+  unfiltered.png_row_filters = false;
+  std::vector<std::vector<unsigned char>> encodings;
+  for (const WriteOptions& o : {filtered, unfiltered}) {
+    encodings.push_back(png::encode("f.png", img, o));
+    const std::vector<unsigned char>& bytes = encodings.back();
+    const ImageF back =
+        png::decode("f.png", std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), kCap);
+    int wrong = 0;
+    for (int y = 0; y < img.height; ++y) {
+      for (int x = 0; x < img.width; ++x) {
+        for (int k = 0; k < 3; ++k) wrong += std::lround(back.at(x, y, k) * 255.0f) != img.at(x, y, k);
+      }
+    }
+    EXPECT_EQ(wrong, 0) << (o.png_row_filters ? "filtered" : "unfiltered");
+  }
+  EXPECT_NE(encodings[0], encodings[1]);
+}
+
 TEST(PngEncode, StraightAlphaKeepsColourUnderAnyAlpha) {
   ImageF img(4, 1, 4);
   const float px[4][4] = {{1, 1, 1, 0}, {0.2f, 0.6f, 1.0f, 0.5f}, {1, 0, 0, 1.0f / 255}, {0, 0, 0, 0}};
