@@ -64,6 +64,27 @@ inline float srgb_to_linear(float v) {
   return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
+// srgb_to_linear through a table for the values an 8-bit file decodes to
+// (k/255, as harness/image/image.h converts them), else computed: the same
+// floats either way, without three powf a pixel for PNG inputs.
+struct SrgbTable {
+  std::array<float, 256> code{}, linear{};
+  SrgbTable() {
+    for (int k = 0; k < 256; ++k) {
+      code[std::size_t(k)] = float(k) / 255.0f;
+      linear[std::size_t(k)] = srgb_to_linear(code[std::size_t(k)]);
+    }
+  }
+  float operator()(float v) const {
+    const float scaled = v * 255.0f;
+    if (scaled >= 0.0f && scaled <= 255.0f) {
+      const std::size_t k = std::size_t(std::lround(scaled));
+      if (code[k] == v) return linear[k];
+    }
+    return srgb_to_linear(v);
+  }
+};
+
 inline float lab_f(float t) {
   constexpr float delta = 6.0f / 29.0f;
   return t > delta * delta * delta ? std::cbrt(t) : t / (3.0f * delta * delta) + 4.0f / 29.0f;
@@ -255,13 +276,14 @@ Prepared prepare(const ImageF& image, double ppd, Scratch& scratch) {
   out.yy = Plane(w, h), out.cx = Plane(w, h), out.cz = Plane(w, h);
   out.edge = Plane(w, h);  // holds the luminance until the feature pass
   const int channels = image.channels;
+  static const SrgbTable to_linear;
   parallel_bands(h, worker_count(std::size_t(w) * std::size_t(h) * 16), [&](int, int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       for (int x = 0; x < w; ++x) {
         const float* p = &image.pixels[image.index(x, y)];
-        const float r = srgb_to_linear(p[0]);
-        const float g = srgb_to_linear(channels >= 3 ? p[1] : p[0]);
-        const float b = srgb_to_linear(channels >= 3 ? p[2] : p[0]);
+        const float r = to_linear(p[0]);
+        const float g = to_linear(channels >= 3 ? p[1] : p[0]);
+        const float b = to_linear(channels >= 3 ? p[2] : p[0]);
         const auto xyz = mul(cs.to_xyz, r, g, b);
         const float xn = xyz[0] / cs.white[0], yn = xyz[1] / cs.white[1], zn = xyz[2] / cs.white[2];
         const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
@@ -378,7 +400,16 @@ std::vector<double> flip_weighted_percentiles(const ImageF& map, const std::vect
   }
   std::vector<double> out(ps.size(), 0.0);
   if (n == 0 || !(total > 0)) return out;
-  std::sort(v.begin(), v.end());
+  // Sorted in two halves on two threads, then merged: the sort is most of
+  // the time of a megapixel map's percentiles, and it runs alone (the same
+  // order, so the same answers, as one std::sort).
+  const std::size_t half = n / 2;
+  parallel_bands(2, worker_count(n), [&](int, int b0, int b1) {
+    for (int b = b0; b < b1; ++b) {
+      std::sort(b == 0 ? v.begin() : v.begin() + long(half), b == 0 ? v.begin() + long(half) : v.end());
+    }
+  });
+  std::inplace_merge(v.begin(), v.begin() + long(half), v.end());
   // Each p's answer in one pass over the sorted values: the running sum
   // only grows, so the p are answered in increasing order.
   std::vector<std::size_t> order(ps.size());
