@@ -428,4 +428,51 @@ OutputFiles write_bench_outputs(const std::vector<BenchRow>& rows, const std::st
   return files;
 }
 
+ScaleFiles write_scale_outputs(const std::vector<ScalePoint>& points, const std::string& suite_name,
+                               const std::string& case_name, const fs::path& out_dir) {
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw Error(ExitCode::output, out_dir.string() + ": cannot create: " + ec.message());
+  ScaleFiles files{out_dir / "scale.csv", out_dir / "scale.json", out_dir / "scale.png"};
+  std::string csv = "sweep,size,median_ms,min_ms\n";
+  nlohmann::json j = {{"suite", suite_name}, {"case", case_name}, {"points", nlohmann::json::array()},
+                      {"fits", nlohmann::json::object()}};
+  for (const ScalePoint& p : points) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%s,%.0f,%.4f,%.4f\n", p.sweep.c_str(), p.size, p.median_ms, p.min_ms);
+    csv += line;
+    j["points"].push_back({{"sweep", p.sweep}, {"size", p.size}, {"median_ms", p.median_ms}, {"min_ms", p.min_ms}});
+  }
+  const fs::path script = plot_script_path().parent_path() / "plot_scale.gp";
+  if (!input_exists(script)) {
+    throw Error(ExitCode::input, "bench plot: the gnuplot script " + script.string() + " does not exist");
+  }
+  std::string settings = "output='/dev/stdout'; title_text=" +
+                         gnuplot_string("gooch bench --scale: " + suite_name + "/" + case_name);
+  for (const std::string& sweep : scale_sweeps()) {
+    const ScaleFit fit = fit_log_log(points, sweep);
+    j["fits"][sweep] = {{"slope", std::isnan(fit.slope) ? nlohmann::json(nullptr) : nlohmann::json(fit.slope)},
+                        {"intercept", std::isnan(fit.intercept) ? nlohmann::json(nullptr) : nlohmann::json(fit.intercept)}};
+    std::string data;
+    for (const ScalePoint& p : points) {
+      if (p.sweep != sweep) continue;
+      char line[128];
+      std::snprintf(line, sizeof line, "%.0f %.6g %.6g\n", p.size, p.median_ms, p.min_ms);
+      data += line;
+    }
+    const fs::path file = out_dir / ("scale_" + sweep + ".dat");
+    write_text_atomically(file, data);
+    char fit_text[64];
+    std::snprintf(fit_text, sizeof fit_text, "%.6g %.6g", std::isnan(fit.slope) ? 0.0 : fit.slope,
+                  std::isnan(fit.intercept) ? 0.0 : fit.intercept);
+    settings += "; data_" + sweep + "=" + gnuplot_string(file.string()) + "; fit_" + sweep + "=" +
+                gnuplot_string(fit_text);
+  }
+  write_text_atomically(files.csv, csv);
+  write_text_atomically(files.json, j.dump(2) + "\n");
+  write_file_atomically(files.plot, run_gnuplot({"gnuplot", "-e", settings, script.string()},
+                                                out_dir / "scale_gnuplot.log"));
+  return files;
+}
+
 }  // namespace gooch::bench

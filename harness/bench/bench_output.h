@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "harness/bench/bench.h"
+#include "harness/bench/bench_scale.h"
 
 namespace gooch::bench {
 
@@ -47,6 +48,16 @@ struct OutputFiles {
 // ExitCode::unsupported naming gnuplot (Debian: gnuplot-nox) when it is not installed.
 OutputFiles write_bench_outputs(const std::vector<BenchRow>& rows, const std::string& suite_name,
                                 const std::filesystem::path& out_dir);
+
+// gooch bench --scale: scale.csv (sweep, size, median_ms, min_ms), scale.json
+// (the points and each sweep's fitted slope), scale.png (log-log, one panel a
+// sweep, drawn by gnuplot from tools/plot_scale.gp beside plot_bench.gp and
+// the data files scale_<sweep>.dat). Throws as write_bench_outputs.
+struct ScaleFiles {
+  std::filesystem::path csv, json, plot;
+};
+ScaleFiles write_scale_outputs(const std::vector<ScalePoint>& points, const std::string& suite_name,
+                               const std::string& case_name, const std::filesystem::path& out_dir);
 
 // tools/plot_bench.gp of the source tree (GOOCH_PLOT_SCRIPT overrides it).
 std::filesystem::path plot_script_path();

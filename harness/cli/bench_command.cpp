@@ -5,6 +5,7 @@
 
 #include "harness/bench/bench.h"
 #include "harness/bench/bench_output.h"
+#include "harness/bench/bench_scale.h"
 #include "harness/cli/commands.h"
 #include "harness/runner/case_renderer.h"
 #include "harness/runner/case_truth.h"
@@ -20,6 +21,7 @@ Run add_bench_command(CLI::App& app) {
     std::string suite, out;
     bench::BenchOptions bench;
     suite::LoadOptions load;
+    bool scale = false;
   };
   auto o = std::make_shared<Options>();
   add_context_options(app, o->context);
@@ -30,6 +32,9 @@ Run add_bench_command(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--out", o->out, "folder for bench.csv, bench.json, bench.png and index.html (default out/bench/<suite>)");
   app.add_flag("--quick", o->bench.quick, "tiny resolutions and two values a knob (for tests)");
+  app.add_flag("--scale", o->scale,
+               "instead of the knobs: time against size for the first case (--case), triangles 20k-1.3M, pixels "
+               "256^2-4096^2, 1-32 cases a suite; scale.csv, scale.json and scale.png (log-log, fitted slopes)");
   add_read_outside_suite_option(app, o->load);
   app.add_option("--knobs", o->bench.knobs,
                  "only these knobs (comma-separated): resolution, msaa, tessellation, shading, model, format, lines, "
@@ -48,6 +53,26 @@ Run add_bench_command(CLI::App& app) {
     auto ctx = gl::create_context(o->context);
     runner::GlCaseRenderer renderer(*ctx);
     renderer.set_mesh_cache(mesh_cache_folder(s, "bench"));
+    if (o->scale) {
+      bench::ScaleOptions scale;
+      scale.case_glob = o->bench.case_glob;
+      scale.repeat = o->bench.repeat;
+      scale.quick = o->bench.quick;
+      scale.work_dir = out / "scale-renders";
+      scale.console = stdout;
+      std::printf("bench --scale: %s on %s, %d timed runs a point\n", s.name.c_str(),
+                  ctx->info().gl_renderer.c_str(), scale.repeat);
+      const std::vector<bench::ScalePoint> points = bench::run_scale(s, renderer, scale);
+      const std::string case_name = suite::select_cases(s, o->bench.case_glob).front()->name;
+      const bench::ScaleFiles files = bench::write_scale_outputs(points, s.name, case_name, out);
+      for (const std::string& sweep : bench::scale_sweeps()) {
+        std::printf("bench --scale: %-9s slope %.3f (log-log least squares)\n", sweep.c_str(),
+                    bench::fit_log_log(points, sweep).slope);
+      }
+      std::printf("  %s\n  %s\n  %s\n", files.csv.string().c_str(), files.json.string().c_str(),
+                  files.plot.string().c_str());
+      return 0;
+    }
     std::printf("bench: %s on %s, %d timed runs a configuration\n", s.name.c_str(), ctx->info().gl_renderer.c_str(),
                 options.repeat);
     const std::vector<bench::BenchRow> rows = bench::run_bench(s, renderer, options);

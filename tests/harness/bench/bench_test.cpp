@@ -16,6 +16,7 @@
 
 #include "harness/bench/bench.h"
 #include "harness/bench/bench_output.h"
+#include "harness/bench/bench_scale.h"
 #include "harness/core/error.h"
 #include "harness/report/html_report.h"
 #include "harness/suite/suite_file.h"
@@ -175,7 +176,59 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   return out;
 }
 
+TEST(BenchScale, FitRecoversThePowerOfAPowerLawPerSweep) {
+  std::vector<ScalePoint> points;
+  for (double size : {1e3, 1e4, 1e5, 1e6}) points.push_back({"pixels", size, 3.0 * std::pow(size, 1.5), 0});
+  for (double size : {1.0, 2.0, 4.0}) points.push_back({"cases", size, 7.0 * size, 0});
+  points.push_back({"triangles", 100, 5, 0});  // one size: no slope
+  const ScaleFit pixels = fit_log_log(points, "pixels");
+  EXPECT_NEAR(pixels.slope, 1.5, 1e-12);
+  EXPECT_NEAR(pixels.intercept, std::log10(3.0), 1e-12);
+  EXPECT_NEAR(fit_log_log(points, "cases").slope, 1.0, 1e-12);
+  EXPECT_TRUE(std::isnan(fit_log_log(points, "triangles").slope));
+}
+
 class GlBench : public testing::GlTest {};
+
+// The three sweeps at tiny sizes: each size measured, growing where it must
+// (more triangles and cases cost more work, so their minimum grows), files written.
+TEST_F(GlBench, ScaleModeSweepsTrianglesPixelsAndCasesAndPlotsThem) {
+  const suite::Suite s = paper_suite();
+  runner::GlCaseRenderer renderer(*context);
+  const fs::path out = fs::temp_directory_path() / ("gooch-bench-scale-" + std::to_string(getpid()));
+  fs::remove_all(out);
+  ScaleOptions o;
+  o.case_glob = "sphere-gooch";
+  o.quick = true;
+  o.repeat = 5;
+  o.work_dir = out / "renders";
+  const std::vector<ScalePoint> points = run_scale(s, renderer, o);
+  std::map<std::string, std::vector<ScalePoint>> by_sweep;
+  for (const ScalePoint& p : points) by_sweep[p.sweep].push_back(p);
+  ASSERT_EQ(by_sweep.size(), scale_sweeps().size());
+  for (const auto& [sweep, ps] : by_sweep) {
+    ASSERT_EQ(ps.size(), 2u) << sweep;
+    EXPECT_LT(ps[0].size, ps[1].size) << sweep;
+    for (const ScalePoint& p : ps) EXPECT_GT(p.min_ms, 0.0) << sweep;
+  }
+  EXPECT_EQ(by_sweep["triangles"][0].size, 80.0);   // icosphere, 1 subdivision: 20 * 4
+  EXPECT_EQ(by_sweep["triangles"][1].size, 320.0);  // 2 subdivisions
+  EXPECT_EQ(by_sweep["pixels"][1].size, 32.0 * 32.0);
+  EXPECT_EQ(by_sweep["cases"][1].size, 2.0);
+  EXPECT_FALSE(fs::exists(o.work_dir));  // the renders were only timed
+  const ScaleFiles files = write_scale_outputs(points, s.name, "sphere-gooch", out);
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(files.json));
+  EXPECT_EQ(j.at("points").size(), points.size());
+  for (const std::string& sweep : scale_sweeps()) {
+    EXPECT_NEAR(j.at("fits").at(sweep).at("slope").get<double>(), fit_log_log(points, sweep).slope, 1e-9) << sweep;
+  }
+  std::ifstream png(files.plot, std::ios::binary);
+  char magic[8] = {};
+  png.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  EXPECT_TRUE(fs::exists(out / "scale.csv"));
+  fs::remove_all(out);
+}
 
 TEST_F(GlBench, TinyRunWritesWellFormedTablesAndPlot) {
   const suite::Suite s = paper_suite();
