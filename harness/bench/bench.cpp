@@ -15,6 +15,7 @@
 #include "harness/core/error.h"
 #include "harness/gl/gl.h"
 #include "harness/render/gpu_mesh.h"
+#include "harness/render/lighting_binding.h"
 #include "harness/render/program.h"
 #include "harness/render/render_target.h"
 #include "harness/render/shader_source.h"
@@ -128,20 +129,9 @@ class FloorRenderer {
       constant_.set("u_color", glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
       render::draw_surface(constant_, gpu, frame);
       if (second_pass) {
-        // As draw_model's highlight pass: same depths, no depth writes, blended.
+        // draw_model's highlight pass, the same calls.
         constant_.set("u_color", glm::vec4(0.25f, 0.25f, 0.25f, 1.0f));
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(frame.camera.reversed_depth ? GL_GEQUAL : GL_LEQUAL);
-        glDepthMask(GL_FALSE);
-        glEnable(GL_BLEND);
-        glBlendEquation(GL_FUNC_ADD);
-        glBlendFunc(GL_ONE_MINUS_DST_COLOR, GL_ONE);
-        if (frame.cull_back_faces) glEnable(GL_CULL_FACE);
-        gpu.draw();
-        glDisable(GL_CULL_FACE);
-        glDisable(GL_BLEND);
-        glDepthMask(GL_TRUE);
-        glDepthFunc(frame.camera.reversed_depth ? GL_GREATER : GL_LESS);
+        render::draw_highlight_blend(gpu, frame);
       }
       const ImageF image = t.read_float();
       check_errors("constant-colour floor frame");

@@ -93,6 +93,14 @@ ModelDraw draw_model(const Program& program, const GpuMesh& mesh, const SurfaceF
   if (!lighting::model_needs(params).highlight_pass) return done;
   // draw_surface left every frame uniform set on the program; only the pass changes.
   program.set("two_light_pass", 2);
+  draw_highlight_blend(mesh, frame);
+  ++done.mesh_draws;
+  program.set("two_light_pass", 1);
+  check_errors(("drawing the highlight pass of " + program.name()).c_str());
+  return done;
+}
+
+void draw_highlight_blend(const GpuMesh& mesh, const SurfaceFrame& frame) {
   glEnable(GL_DEPTH_TEST);
   // The same program gives the same depths (GLSL invariance within a
   // program); reversed depth (camera.h) flips the comparison.
@@ -104,13 +112,9 @@ ModelDraw draw_model(const Program& program, const GpuMesh& mesh, const SurfaceF
   if (frame.cull_back_faces) glEnable(GL_CULL_FACE);  // as draw_surface: no back face can be seen
   mesh.draw();
   glDisable(GL_CULL_FACE);
-  ++done.mesh_draws;
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   glDepthFunc(frame.camera.reversed_depth ? GL_GREATER : GL_LESS);
-  program.set("two_light_pass", 1);
-  check_errors(("drawing the highlight pass of " + program.name()).c_str());
-  return done;
 }
 
 }  // namespace gooch::render

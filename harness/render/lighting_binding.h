@@ -75,4 +75,12 @@ struct ModelDraw {
 ModelDraw draw_model(const Program& program, const GpuMesh& mesh, const SurfaceFrame& frame,
                      const lighting::AnyParams& params);
 
+// The blended second draw of draw_model's highlight pass with the program in
+// use (its uniforms already set by a draw_surface on it): depth test
+// GL_LEQUAL (GL_GEQUAL with reversed depth), no depth writes, the blend
+// above, back faces culled where frame.cull_back_faces says; the state is
+// restored afterwards. The bench's constant-colour floor draws its second
+// pass through this too, so the floor and the case cannot drift apart.
+void draw_highlight_blend(const GpuMesh& mesh, const SurfaceFrame& frame);
+
 }  // namespace gooch::render

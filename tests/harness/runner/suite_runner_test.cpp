@@ -322,25 +322,21 @@ TEST_F(GlSuiteRunner, IncrementalSkipsExactlyTheUnchangedCases) {
 // every case's status, message, metrics and images, and the same report
 // files byte for byte. The suite has a case of each outcome.
 TEST_F(GlSuiteRunner, PipelinedRunnerGivesTheSameResultsAsTheSequentialOne) {
-  suite::Suite s = write_suite(0.4);
-  std::ofstream(dir / "suite" / "suite.toml", std::ios::app)
-      << "[[case]]\nname = \"cube-lambert\"\nmodel = { procedural = \"cube\", tessellation = 1 }\n"
-      << "lighting = { model = \"lambert\" }\n"
-      << "[[case]]\nname = \"sphere-tone\"\nmodel = { procedural = \"sphere\", tessellation = 2 }\n"
-      << "lighting = { model = \"tone\" }\n"
-      << "[[case]]\nname = \"sphere-phong\"\nmodel = { procedural = \"sphere\", tessellation = 2 }\n"
-      << "lighting = { model = \"phong\" }\n";
-  s = suite::load_suite(dir / "suite");
+  // write_suite's cases and three more, of other models and another shape.
+  const auto write_suite_of_five = [&](double warmth) {
+    write_suite(warmth);
+    std::ofstream(dir / "suite" / "suite.toml", std::ios::app)
+        << "[[case]]\nname = \"cube-lambert\"\nmodel = { procedural = \"cube\", tessellation = 1 }\n"
+        << "lighting = { model = \"lambert\" }\n"
+        << "[[case]]\nname = \"sphere-tone\"\nmodel = { procedural = \"sphere\", tessellation = 2 }\n"
+        << "lighting = { model = \"tone\" }\n"
+        << "[[case]]\nname = \"sphere-phong\"\nmodel = { procedural = \"sphere\", tessellation = 2 }\n"
+        << "lighting = { model = \"phong\" }\n";
+    return suite::load_suite(dir / "suite");
+  };
+  suite::Suite s = write_suite_of_five(0.4);
   ASSERT_EQ(run(s, Mode::bless, dir / "bless").worst(), Status::pass);
-  s = write_suite(0.9);  // the gooch cases now fail
-  std::ofstream(dir / "suite" / "suite.toml", std::ios::app)
-      << "[[case]]\nname = \"cube-lambert\"\nmodel = { procedural = \"cube\", tessellation = 1 }\n"
-      << "lighting = { model = \"lambert\" }\n"
-      << "[[case]]\nname = \"sphere-tone\"\nmodel = { procedural = \"sphere\", tessellation = 2 }\n"
-      << "lighting = { model = \"tone\" }\n"
-      << "[[case]]\nname = \"sphere-phong\"\nmodel = { procedural = \"sphere\", tessellation = 2 }\n"
-      << "lighting = { model = \"phong\" }\n";
-  s = suite::load_suite(dir / "suite");
+  s = write_suite_of_five(0.9);  // the gooch cases now fail
   fs::remove(dir / "suite" / "sphere-lambert.png");                                  // missing
   write_image((dir / "suite" / "cube-lambert.png").string(), ImageF(20, 40, 4, 0.5f));  // another size
   std::ofstream(dir / "suite" / "sphere-tone.png") << "not a PNG";                    // unreadable: error
