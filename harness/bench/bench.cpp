@@ -306,16 +306,16 @@ std::vector<Timing> time_frames_interleaved(const std::vector<std::function<void
   return out;
 }
 
+void require_repeat(int repeat, const std::string& per) {
+  if (repeat < 5) {
+    throw Error(ExitCode::usage, "--repeat " + std::to_string(repeat) + ": expected at least 5 timed runs " + per);
+  }
+}
+
 std::vector<BenchRow> run_bench(const suite::Suite& suite, runner::GlCaseRenderer& renderer,
                                 const BenchOptions& options) {
-  if (options.repeat < 5) {
-    throw Error(ExitCode::usage, "--repeat " + std::to_string(options.repeat) +
-                                     ": expected at least 5 timed runs a configuration");
-  }
-  const std::vector<const suite::CaseSpec*> cases = suite::select_cases(suite, options.case_glob);
-  if (cases.empty()) {
-    throw Error(ExitCode::usage, "--case '" + options.case_glob + "': no case of suite '" + suite.name + "' matches");
-  }
+  require_repeat(options.repeat, "a configuration");
+  const std::vector<const suite::CaseSpec*> cases = suite::require_cases(suite, options.case_glob);
   for (const std::string& k : options.knobs) {
     if (std::find(knob_names().begin(), knob_names().end(), k) == knob_names().end()) {
       std::string valid;

@@ -89,6 +89,10 @@ Timing summarize_times(std::vector<double> times_ms);
 // clock over a measurement reaches all of them alike and their ratios (a
 // configuration against its floors) stay fair. One Timing a frame, in order.
 std::vector<Timing> time_frames_interleaved(const std::vector<std::function<void()>>& frames, int repeat);
+// Throws gooch::Error(ExitCode::usage) for fewer than 5 timed runs: the
+// median and minimum of fewer say little. `per` is what one set of runs
+// times ("a configuration", "a point").
+void require_repeat(int repeat, const std::string& per);
 
 struct BenchRow {
   // The frame's median over the constant-colour floor's: what the lighting

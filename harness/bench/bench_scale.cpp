@@ -5,9 +5,7 @@
 #include <limits>
 
 #include "harness/bench/bench.h"
-#include "harness/core/error.h"
 #include "harness/runner/suite_runner.h"
-#include "harness/suite/suite_file.h"
 
 namespace gooch::bench {
 
@@ -59,17 +57,10 @@ void measure(const std::string& sweep, const std::vector<double>& sizes,
 
 }  // namespace
 
-std::vector<ScalePoint> run_scale(const suite::Suite& suite, runner::GlCaseRenderer& renderer,
-                                  const ScaleOptions& options) {
-  if (options.repeat < 5) {
-    throw Error(ExitCode::usage, "--repeat " + std::to_string(options.repeat) +
-                                     ": expected at least 5 timed runs a point");
-  }
-  const std::vector<const suite::CaseSpec*> cases = suite::select_cases(suite, options.case_glob);
-  if (cases.empty()) {
-    throw Error(ExitCode::usage, "--case '" + options.case_glob + "': no case of suite '" + suite.name + "' matches");
-  }
-  suite::CaseSpec base = *cases.front();
+std::vector<ScalePoint> run_scale(const suite::Suite& suite, const suite::CaseSpec& swept,
+                                  runner::GlCaseRenderer& renderer, const ScaleOptions& options) {
+  require_repeat(options.repeat, "a point");
+  suite::CaseSpec base = swept;
   set_size(base, options.quick ? 32 : 512);
   renderer.context().make_current();
   std::vector<ScalePoint> points;

@@ -25,7 +25,6 @@
 namespace gooch::bench {
 
 struct ScaleOptions {
-  std::string case_glob;                // the first case matching is swept; empty: the suite's first
   int repeat = 5;                       // timed runs a point, >= 5
   bool quick = false;                   // tiny sizes, two points a sweep (tests)
   std::filesystem::path work_dir;       // the cases sweep's renders (created, then removed)
@@ -48,8 +47,9 @@ ScaleFit fit_log_log(const std::vector<ScalePoint>& points, const std::string& s
 // The sweeps' names, in order.
 const std::vector<std::string>& scale_sweeps();
 
-// Throws gooch::Error: ExitCode::usage for repeat < 5 or no case matching.
-std::vector<ScalePoint> run_scale(const suite::Suite& suite, runner::GlCaseRenderer& renderer,
-                                  const ScaleOptions& options);
+// Sweeps `swept`, a case of `suite` (the cases sweep copies it into suites
+// named after `suite`). Throws gooch::Error: ExitCode::usage for repeat < 5.
+std::vector<ScalePoint> run_scale(const suite::Suite& suite, const suite::CaseSpec& swept,
+                                  runner::GlCaseRenderer& renderer, const ScaleOptions& options);
 
 }  // namespace gooch::bench

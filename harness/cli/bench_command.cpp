@@ -45,7 +45,9 @@ Run add_bench_command(CLI::App& app) {
       ->capture_default_str();
   return [o]() {
     const suite::Suite s = suite::load_suite(o->suite, o->load);
-    runner::check_truth_caps("--truth-spp", o->bench.truth_spp, suite::select_cases(s, o->bench.case_glob));
+    // Selected once, before a context is made: --scale sweeps the first.
+    const std::vector<const suite::CaseSpec*> cases = suite::require_cases(s, o->bench.case_glob);
+    runner::check_truth_caps("--truth-spp", o->bench.truth_spp, cases);
     const fs::path out = output_folder(s, o->out, "bench");
     bench::BenchOptions options = o->bench;
     options.truth_cache_dir = truth_cache_folder(s, "bench");
@@ -55,16 +57,14 @@ Run add_bench_command(CLI::App& app) {
     renderer.set_mesh_cache(mesh_cache_folder(s, "bench"));
     if (o->scale) {
       bench::ScaleOptions scale;
-      scale.case_glob = o->bench.case_glob;
       scale.repeat = o->bench.repeat;
       scale.quick = o->bench.quick;
       scale.work_dir = out / "scale-renders";
       scale.console = stdout;
       std::printf("bench --scale: %s on %s, %d timed runs a point\n", s.name.c_str(),
                   ctx->info().gl_renderer.c_str(), scale.repeat);
-      const std::vector<bench::ScalePoint> points = bench::run_scale(s, renderer, scale);
-      const std::string case_name = suite::select_cases(s, o->bench.case_glob).front()->name;
-      const bench::ScaleFiles files = bench::write_scale_outputs(points, s.name, case_name, out);
+      const std::vector<bench::ScalePoint> points = bench::run_scale(s, *cases.front(), renderer, scale);
+      const bench::ScaleFiles files = bench::write_scale_outputs(points, s.name, cases.front()->name, out);
       for (const std::string& sweep : bench::scale_sweeps()) {
         std::printf("bench --scale: %-9s slope %.3f (log-log least squares)\n", sweep.c_str(),
                     bench::fit_log_log(points, sweep).slope);

@@ -759,10 +759,7 @@ void retry_failures(const std::vector<const suite::CaseSpec*>& cases, GlCaseRend
 }  // namespace
 
 std::vector<const suite::CaseSpec*> run_cases(const suite::Suite& suite, const RunOptions& options) {
-  std::vector<const suite::CaseSpec*> cases = suite::select_cases(suite, options.case_glob);
-  if (cases.empty()) {
-    throw Error(ExitCode::usage, "--case '" + options.case_glob + "' matches no case of suite " + suite.name);
-  }
+  std::vector<const suite::CaseSpec*> cases = suite::require_cases(suite, options.case_glob);
   if (options.shard_count > 1 || options.shard_index != 1) {
     cases = suite::shard_cases(cases, options.shard_index, options.shard_count);
   }

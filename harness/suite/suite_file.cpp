@@ -1053,6 +1053,14 @@ std::vector<const CaseSpec*> select_cases(const Suite& suite, const std::string&
   return out;
 }
 
+std::vector<const CaseSpec*> require_cases(const Suite& suite, const std::string& pattern) {
+  std::vector<const CaseSpec*> cases = select_cases(suite, pattern);
+  if (cases.empty()) {
+    throw Error(ExitCode::usage, "--case '" + pattern + "' matches no case of suite '" + suite.name + "'");
+  }
+  return cases;
+}
+
 std::vector<const CaseSpec*> shard_cases(const std::vector<const CaseSpec*>& cases, int index, int count) {
   if (count < 1 || index < 1 || index > count) {
     throw Error(ExitCode::usage, "--shard " + std::to_string(index) + "/" + std::to_string(count) +

@@ -41,6 +41,10 @@ Suite parse_suite(const std::string& text, const std::filesystem::path& file, co
 // Glob selection of cases by name (`*` and `?`); an empty pattern keeps all.
 // Several patterns may be given comma-separated.
 std::vector<const CaseSpec*> select_cases(const Suite& suite, const std::string& pattern);
+// select_cases for a command's --case option, where selecting nothing is a
+// mistake: throws gooch::Error(ExitCode::usage) naming the option, the
+// pattern and the suite when no case matches.
+std::vector<const CaseSpec*> require_cases(const Suite& suite, const std::string& pattern);
 bool glob_match(const std::string& pattern, const std::string& name);
 
 // Deterministic share `index` (1-based) of `count` for --shard I/N: cases

@@ -198,11 +198,10 @@ TEST_F(GlBench, ScaleModeSweepsTrianglesPixelsAndCasesAndPlotsThem) {
   const fs::path out = fs::temp_directory_path() / ("gooch-bench-scale-" + std::to_string(getpid()));
   fs::remove_all(out);
   ScaleOptions o;
-  o.case_glob = "sphere-gooch";
   o.quick = true;
   o.repeat = 5;
   o.work_dir = out / "renders";
-  const std::vector<ScalePoint> points = run_scale(s, renderer, o);
+  const std::vector<ScalePoint> points = run_scale(s, *s.find("sphere-gooch"), renderer, o);
   std::map<std::string, std::vector<ScalePoint>> by_sweep;
   for (const ScalePoint& p : points) by_sweep[p.sweep].push_back(p);
   ASSERT_EQ(by_sweep.size(), scale_sweeps().size());

@@ -98,6 +98,20 @@ TEST(GlCli, SampleWritesAnImage) {
   std::filesystem::remove(path);
 }
 
+// A --case that selects nothing is the same usage error (exit 5, README's
+// exit codes) in every command that takes one, worded once
+// (suite::require_cases), before anything is rendered or timed.
+TEST(GlCli, ACaseMatchingNothingIsUsageNamingThePatternAndTheSuite) {
+  const std::string paper = std::string(GOOCH_SOURCE_DIR) + "/references/paper";
+  const std::string out = "/tmp/gooch-cli-no-case-" + std::to_string(getpid());
+  const std::string message = "--case 'no-such-*,nor-this' matches no case of suite 'paper'";
+  for (const std::string command : {"render", "check", "bench", "bench --scale"}) {
+    const Result r = run_gooch(command + " " + paper + " --case 'no-such-*,nor-this' --out " + out);
+    EXPECT_EQ(r.code, int(ExitCode::usage)) << command << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << command << ": " << r.err;
+  }
+  std::filesystem::remove_all(out);
+}
 
 // gooch shader-info: the interface of a user's program, as a suite binds it.
 TEST(GlCli, ShaderInfoListsTheActiveInterfaceInTextAndJson) {

@@ -265,6 +265,25 @@ TEST(SuiteFile, GlobSelectionAndShardsAreDeterministic) {
   EXPECT_THROW(shard_cases(all, 3, 2), Error);
 }
 
+TEST(SuiteFile, RequiredCasesAreTheSelectionOrAUsageErrorNamingOptionPatternAndSuite) {
+  Suite s;
+  s.name = "tiny";
+  for (const char* n : {"sphere-a", "part-b"}) {
+    CaseSpec c;
+    c.name = n;
+    s.cases.push_back(c);
+  }
+  EXPECT_EQ(require_cases(s, "part-*,sphere-?"), select_cases(s, "part-*,sphere-?"));
+  EXPECT_EQ(require_cases(s, "").size(), 2u);
+  try {
+    (void)require_cases(s, "teapot-*");
+    FAIL() << "a pattern that selects nothing must throw";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::usage);
+    EXPECT_STREQ(e.what(), "--case 'teapot-*' matches no case of suite 'tiny'");
+  }
+}
+
 TEST(SuiteFile, ThePaperSuiteParses) {
   const Suite s = load_suite(fs::path(GOOCH_SOURCE_DIR) / "references" / "paper");
   EXPECT_GE(s.cases.size(), 27u);  // the comparison set on three models
