@@ -14,10 +14,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "tests/support/slurp.h"
 
 namespace gooch::testing {
 
@@ -26,13 +27,6 @@ struct GoochRun {
   std::string out, err;
   long max_rss_kb = 0;  // the child's peak resident memory (getrusage's ru_maxrss)
 };
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct GoochOptions {
   std::filesystem::path cwd;     // empty: the test's own

@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "harness/image_io/image_io.h"
 #include "tests/reliability/gooch_process.h"
 #include "tests/support/gl_test.h"
+#include "tests/support/slurp.h"
 
 namespace gooch {
 namespace {
@@ -74,13 +74,6 @@ class GlMeshWarnings : public testing::GlTest {
   fs::path work;
 };
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
@@ -123,7 +116,7 @@ TEST_F(GlMeshWarnings, WarningsReachEveryReportOfTheirCaseOnly) {
     EXPECT_EQ(count(r.out, w), 1u) << w << "\n" << r.out;
   }
 
-  const nlohmann::json results = nlohmann::json::parse(read_text(out / "results.json"));
+  const nlohmann::json results = nlohmann::json::parse(testing::slurp(out / "results.json"));
   std::map<std::string, std::vector<std::string>> warnings;
   for (const auto& c : results["cases"]) warnings[c["name"]] = c["warnings"].get<std::vector<std::string>>();
   ASSERT_EQ(warnings.size(), 6u);
@@ -141,12 +134,12 @@ TEST_F(GlMeshWarnings, WarningsReachEveryReportOfTheirCaseOnly) {
   EXPECT_EQ(warnings["torus-doubled"][0].rfind(kDoubled, 0), 0u);
   EXPECT_NE(warnings["torus-doubled"][1].find("864 edges have more than two faces"), std::string::npos);
 
-  const std::string junit = read_text(out / "junit.xml");
+  const std::string junit = testing::slurp(out / "junit.xml");
   EXPECT_EQ(count(junit, "<system-err>"), 5u) << junit;
   EXPECT_EQ(count(junit, std::string("warning: ") + kInward), 1u);
   EXPECT_EQ(count(junit, std::string("warning: ") + kDoubled), 1u);
 
-  const std::string html = read_text(out / "index.html");
+  const std::string html = testing::slurp(out / "index.html");
   EXPECT_EQ(count(html, "<ul class=\"warnings\">"), 5u);
   EXPECT_EQ(count(html, std::string("<li>warning: ") + kFin), 1u);
   EXPECT_NE(html.find("5 cases carry warnings"), std::string::npos);

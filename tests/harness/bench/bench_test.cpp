@@ -12,7 +12,6 @@
 #include <nlohmann/json.hpp>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "harness/bench/bench.h"
 #include "harness/bench/bench_output.h"
@@ -21,6 +20,7 @@
 #include "harness/report/html_report.h"
 #include "harness/suite/suite_file.h"
 #include "tests/support/gl_test.h"
+#include "tests/support/slurp.h"
 
 namespace gooch::bench {
 namespace {
@@ -309,9 +309,7 @@ TEST_F(GlBench, TinyRunWritesWellFormedTablesAndPlot) {
   EXPECT_EQ(std::string(sig, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   EXPECT_TRUE(fs::exists(files.index));
   // The index page is styled by the one report style sheet, and by nothing else.
-  std::ostringstream index_text;
-  index_text << std::ifstream(files.index).rdbuf();
-  const std::string index = index_text.str();
+  const std::string index = testing::slurp(files.index);
   EXPECT_NE(index.find(std::string(report::report_asset("report.css"))), std::string::npos);
   EXPECT_NE(index.find("table.bench"), std::string::npos);
   EXPECT_EQ(index.find("<style"), index.rfind("<style")) << "one style element";

@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "harness/core/error.h"
+#include "tests/support/slurp.h"
 
 namespace gooch {
 namespace {
@@ -24,12 +24,7 @@ struct Result {
   std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 // `env` goes before the command (VAR=value ...).
 Result gooch(const std::string& args, const std::string& env = "") {

@@ -8,10 +8,10 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "harness/core/error.h"
 #include "tests/support/gl_test.h"
+#include "tests/support/slurp.h"
 
 namespace gooch {
 namespace {
@@ -28,13 +28,7 @@ Result run_gooch(const std::string& args) {
   const std::string err = (dir / ("gooch-cli-err-" + std::to_string(getpid()))).string();
   const std::string cmd = std::string(GOOCH_BINARY) + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
-  const auto slurp = [](const std::string& p) {
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  };
-  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::slurp(out), testing::slurp(err)};
   fs::remove(out);
   fs::remove(err);
   return r;
@@ -162,12 +156,7 @@ class GlUserShaderCheck : public ::testing::Test {
              fs::copy_options::recursive);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string read(const std::string& name) {
-    std::ifstream f(dir_ / "suite" / name);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  }
+  std::string read(const std::string& name) { return testing::slurp(dir_ / "suite" / name); }
   void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / "suite" / name) << text; }
   void replace(const std::string& name, const std::string& from, const std::string& to) {
     std::string text = read(name);
@@ -224,12 +213,10 @@ TEST_F(GlUserShaderCheck, ABindingOfNoActiveUniformIsAWarningOfTheCase) {
   const std::string warnings = j["cases"][0]["warnings"].dump();
   EXPECT_NE(warnings.find("'uExposure' names no active uniform"), std::string::npos) << warnings;
   // The report shows the user's files and bindings beside the lighting parameters the truth uses.
-  std::ifstream h(dir_ / "out" / "index.html");
-  std::stringstream html;
-  html << h.rdbuf();
+  const std::string html = testing::slurp(dir_ / "out" / "index.html");
   for (const char* row : {"shader.fragment", "shaders/world/npr.frag, shaders/world/lighting.glsl",
                           "shader.uniforms.lights[0].position", "light_position_world", "lighting.kd"}) {
-    EXPECT_NE(html.str().find(row), std::string::npos) << row;
+    EXPECT_NE(html.find(row), std::string::npos) << row;
   }
 }
 

@@ -16,14 +16,15 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "harness/core/error.h"
+#include "tests/support/slurp.h"
 
 namespace gooch {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::slurp;
 
 class Files : public ::testing::Test {
  protected:
@@ -35,12 +36,6 @@ class Files : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir); }
 
-  static std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
   static void put(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
   // Names in `dir` that look like a temporary of write_file_atomically.
   std::vector<std::string> temporaries() const {

@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <pugixml.hpp>
-#include <sstream>
 #include <vector>
 
 #include "tests/harness/report/sample_results.h"
+#include "tests/support/slurp.h"
 
 namespace gooch::report {
 namespace {
@@ -56,10 +56,7 @@ TEST_F(HtmlReport, WellFormedWithExistingReferencesAndEscapedNames) {
   HtmlReportOptions options;
   options.bench_plot = "bench.svg";
   write_html_report(dir.string(), run, options);
-  std::ifstream in(dir / "index.html");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string html = text.str();
+  const std::string html = gooch::testing::slurp(dir / "index.html");
 
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_string(html.c_str());

@@ -9,15 +9,16 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "harness/runner/case_renderer.h"
 #include "models/procedural.h"
+#include "tests/support/slurp.h"
 
 namespace gooch::runner {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::slurp;
 
 void expect_same_edges(const models::EdgeClassification& a, const models::EdgeClassification& b) {
   ASSERT_EQ(a.positions.size(), b.positions.size());
@@ -164,12 +165,6 @@ class MeshCacheFiles : public ::testing::Test {
     model.file = dir / "cube.obj";
   }
   void TearDown() override { fs::remove_all(dir); }
-  static std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
   fs::path dir;
   suite::ModelSpec model;
 };

@@ -22,18 +22,14 @@
 #include "harness/runner/suite_runner.h"
 #include "harness/suite/suite_file.h"
 #include "tests/support/gl_test.h"
+#include "tests/support/slurp.h"
 
 namespace gooch::runner {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 class GlSuiteRunner : public testing::GlTest {
  protected:

@@ -15,6 +15,7 @@
 #include "harness/compare/tolerance_fields.h"
 #include "lighting/models.h"
 #include "models/procedural.h"
+#include "tests/support/slurp.h"
 
 namespace gooch::suite {
 namespace {
@@ -459,11 +460,8 @@ GeneratedBlock find_block(const std::string& doc, const std::string& name) {
 
 TEST(SuiteFormatDoc, RangeTablesAreTheDeclaredOnes) {
   const fs::path path = fs::path(GOOCH_SOURCE_DIR) / "docs" / "suite-format.md";
-  std::ifstream in(path);
-  ASSERT_TRUE(in) << path;
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string doc = text.str();
+  ASSERT_TRUE(fs::is_regular_file(path)) << path;
+  std::string doc = testing::slurp(path);
   const std::pair<std::string, std::string> blocks[] = {
       {"lighting::parameter_table_markdown", lighting::parameter_table_markdown()},
       {"models::procedural_table_markdown", models::procedural_table_markdown()},
