@@ -116,6 +116,22 @@ class GlUserProgram : public testing::GlTest {
     bind("uShininess", field("exponent"));
     return s;
   }
+  // Draws `p` over the unit quad (z = 0, normals +z, covering the centre)
+  // into an 8x8 RGBA8 target cleared to opaque black, and reads it back.
+  Image8 draw_on_unit_quad(const UserProgram& p, const scene::UserShaderSpec& s, const UserFrame& frame) {
+    models::Mesh quad;
+    quad.name = "quad";
+    quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    quad.normals.assign(4, glm::vec3(0, 0, 1));
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    const GpuMesh mesh(quad);
+    RenderTarget t({8, 8, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 1});
+    t.bind_for_drawing();
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    p.draw(s, gooch_params, mesh, frame);
+    return t.read_8bit();
+  }
   std::string error_of(const std::function<void()>& f) {
     try {
       f();
@@ -240,19 +256,7 @@ TEST_F(GlUserProgram, LocationsTheUserFixedReachTheMeshAndTheTarget) {
   s.output = "colour";
   const UserProgram p(s);
   EXPECT_TRUE(p.check_bindings(s, gooch_params).empty());
-  models::Mesh quad;
-  quad.name = "quad";
-  quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-  quad.normals.assign(4, glm::vec3(0, 0, 1));
-  quad.indices = {0, 1, 2, 0, 2, 3};
-  const GpuMesh mesh(quad);
-  RenderTarget t({8, 8, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 1});
-  t.bind_for_drawing();
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  UserFrame frame;
-  p.draw(s, gooch_params, mesh, frame);
-  const Image8 img = t.read_8bit();
+  const Image8 img = draw_on_unit_quad(p, s, UserFrame{});
   EXPECT_EQ(img.at(4, 4, 0), 255);  // |n.z| = 1 from location 2
   EXPECT_EQ(img.at(4, 4, 1), 64);
   EXPECT_EQ(img.at(4, 4, 2), 191);
@@ -289,20 +293,10 @@ TEST_F(GlUserProgram, ArrayElementsIntegerVectorsBooleansAndMatricesAreSet) {
   EXPECT_NE(e.find("float w[0] (array of 3)"), std::string::npos) << e;
   s.uniforms.push_back({"w[2]", number(0.3), "suite.toml:4:1"});
   EXPECT_TRUE(p.check_bindings(s, gooch_params).empty());
-  models::Mesh quad;
-  quad.name = "quad";
-  quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-  quad.normals.assign(4, glm::vec3(0, 0, 1));
-  quad.indices = {0, 1, 2, 0, 2, 3};
-  const GpuMesh mesh(quad);
-  RenderTarget t({8, 8, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 1});
-  t.bind_for_drawing();
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   UserFrame frame;
-  frame.width = 8;
+  frame.width = 8;  // the target's size: the viewport_size builtin
   frame.height = 8;
-  p.draw(s, gooch_params, mesh, frame);
-  const Image8 img = t.read_8bit();
+  const Image8 img = draw_on_unit_quad(p, s, frame);
   EXPECT_EQ(img.at(4, 4, 0), 153);  // 0.6
   EXPECT_EQ(img.at(4, 4, 1), 20);   // 8 / 100
   EXPECT_EQ(img.at(4, 4, 2), 255);  // true
