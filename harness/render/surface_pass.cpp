@@ -45,17 +45,26 @@ Program build_surface_program(const SurfaceVariant& variant) {
                   compose_shader("harness/render/shaders/surface.frag", defines, aliases)});
 }
 
-bool back_faces_hidden(bool closed_outward, const models::Bounds& object_bounds, const glm::dmat4& model,
-                       const scene::Camera& camera) {
-  if (!closed_outward || !(glm::determinant(glm::dmat3(model)) > 0.0)) return false;
+std::string back_faces_seen_reason(bool closed_outward, const models::Bounds& object_bounds, const glm::dmat4& model,
+                                   const scene::Camera& camera) {
+  if (!closed_outward) return "the mesh is not closed and wound outward";
+  // A zero determinant (a flattened model) is refused with the mirrors.
+  if (!(glm::determinant(glm::dmat3(model)) > 0.0)) return "the model transform mirrors it";
   for (int i = 0; i < 8; ++i) {
     const glm::dvec3 corner((i & 1) ? object_bounds.max.x : object_bounds.min.x,
                             (i & 2) ? object_bounds.max.y : object_bounds.min.y,
                             (i & 4) ? object_bounds.max.z : object_bounds.min.z);
     // View space looks down -z: in front of the near plane is z < -near.
-    if (!((camera.view * model * glm::dvec4(corner, 1.0)).z < -camera.near_plane)) return false;
+    if (!((camera.view * model * glm::dvec4(corner, 1.0)).z < -camera.near_plane)) {
+      return "its bounding box crosses the near plane";
+    }
   }
-  return true;
+  return "";
+}
+
+bool back_faces_hidden(bool closed_outward, const models::Bounds& object_bounds, const glm::dmat4& model,
+                       const scene::Camera& camera) {
+  return back_faces_seen_reason(closed_outward, object_bounds, model, camera).empty();
 }
 
 bool reversed_depth_available() { return clip_control_function() != nullptr; }

@@ -62,6 +62,12 @@ struct SurfaceFrame {
 // screen).
 bool back_faces_hidden(bool closed_outward, const models::Bounds& object_bounds, const glm::dmat4& model,
                        const scene::Camera& camera);
+// Why back faces may be seen (the first of back_faces_hidden's conditions
+// that fails: "the mesh is not closed and wound outward", "the model
+// transform mirrors it", "its bounding box crosses the near plane"), or ""
+// where back_faces_hidden is true: `gooch render --explain` says it.
+std::string back_faces_seen_reason(bool closed_outward, const models::Bounds& object_bounds, const glm::dmat4& model,
+                                   const scene::Camera& camera);
 
 // Sets the frame's uniforms on `program` (in use) and draws the mesh. A
 // camera with reversed_depth draws with clip control ZERO_TO_ONE and

@@ -24,6 +24,7 @@ std::string RenderPlan::describe() const {
     << (target.samples > 1 ? " (multisample storage + resolve)" : " (no multisample storage, no resolve)") << "\n";
   for (size_t i = 0; i < passes.size(); ++i) s << "  " << i + 1 << ". " << passes[i] << "\n";
   if (!line_width_note.empty()) s << "  (" << line_width_note << ")\n";
+  if (!back_face_note.empty()) s << "  (" << back_face_note << ")\n";
   if (!edge_classification) {
     s << (backface_silhouettes ? "  (no edge classification: no creases, boundaries or extracted silhouettes)\n"
                                : "  (no edge classification: the case draws no lines)\n");
@@ -204,8 +205,21 @@ GlCaseRenderer::ModelEntry& GlCaseRenderer::model_entry(const suite::ModelSpec& 
 
 const models::Mesh& GlCaseRenderer::mesh(const suite::ModelSpec& model) { return model_entry(model).mesh; }
 
+std::string GlCaseRenderer::back_faces_seen(const ModelEntry& entry, const CaseView& view) {
+  return render::back_faces_seen_reason(entry.mesh.closed_outward, entry.bounds, view.model, view.camera);
+}
+
 RenderPlan GlCaseRenderer::plan(const suite::CaseSpec& spec) {
-  RenderPlan p = plan_case(spec, model_entry(spec.model).normals_can_vanish);
+  ModelEntry& entry = model_entry(spec.model);
+  RenderPlan p = plan_case(spec, entry.normals_can_vanish);
+  if (spec.shader) {
+    p.back_face_note = "back faces drawn: the user's shader draws every face";
+  } else if (const std::string why = back_faces_seen(entry, case_view(spec, entry.mesh)); why.empty()) {
+    p.back_face_note = "back faces culled in the surface passes: the mesh is closed and wound outward, its box "
+                       "beyond the near plane, the model transform not mirrored";
+  } else {
+    p.back_face_note = "back faces drawn in the surface passes: " + why;
+  }
   if (context_ && p.backface_silhouettes && p.silhouette_method == scene::SilhouetteMethod::backface_lines) {
     context_->make_current();
     const render::LineWidthLimits limits = render::query_line_width_limits();
@@ -342,7 +356,7 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   frame.model = view.model;
   frame.camera = view.camera;
   frame.light_direction = view.light;
-  frame.cull_back_faces = render::back_faces_hidden(entry.mesh.closed_outward, entry.bounds, view.model, view.camera);
+  frame.cull_back_faces = back_faces_seen(entry, view).empty();
   if (spec.shader) {
     render::UserFrame user;
     user.model = view.model;

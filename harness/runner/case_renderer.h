@@ -46,6 +46,10 @@ struct RenderPlan {
   // With the context known (GlCaseRenderer::plan): the width GL draws
   // backface_lines at, and whether GL clamped or rounded the requested width.
   std::string line_width_note;
+  // With the mesh known (GlCaseRenderer::plan): whether the surface passes
+  // cull back faces (render::back_faces_hidden) and why not where they do
+  // not; empty where the mesh was not consulted.
+  std::string back_face_note;
   scene::TargetSpec target;    // samples 1 means no multisample storage and no resolve
   std::vector<std::string> passes;  // in order, for --explain
 
@@ -151,6 +155,9 @@ class GlCaseRenderer {
     std::map<double, models::EdgeClassification> edges;
   };
   ModelEntry& model_entry(const suite::ModelSpec& model);
+  // Why back faces may be seen in the case's surface passes, or "" where
+  // they are culled (render::back_faces_seen_reason of its mesh and view).
+  static std::string back_faces_seen(const ModelEntry& entry, const CaseView& view);
   const render::Program& program(const suite::CaseSpec& spec, const RenderPlan& plan);
   const render::UserProgram& user_program(const scene::UserShaderSpec& shader);
   render::RenderTarget& target(const scene::TargetSpec& spec);

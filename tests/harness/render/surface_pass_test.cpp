@@ -42,6 +42,24 @@ TEST(BackFacesHidden, OnlyForAClosedOutwardMeshWhollyBeyondTheNearPlaneUnmirrore
   EXPECT_FALSE(back_faces_hidden(true, unit, behind, looking_down_minus_z(5.0)));
 }
 
+// The reason `gooch render --explain` prints: the first condition that
+// fails, and none exactly where back_faces_hidden holds.
+TEST(BackFacesHidden, TheReasonNamesTheConditionThatFails) {
+  const models::Bounds unit{glm::vec3(-1.0f), glm::vec3(1.0f)};
+  const glm::dmat4 identity(1.0);
+  const glm::dmat4 mirrored = glm::scale(identity, glm::dvec3(-1.0, 1.0, 1.0));
+  EXPECT_EQ(back_faces_seen_reason(true, unit, identity, looking_down_minus_z(5.0)), "");
+  EXPECT_EQ(back_faces_seen_reason(false, unit, identity, looking_down_minus_z(5.0)),
+            "the mesh is not closed and wound outward");
+  EXPECT_EQ(back_faces_seen_reason(true, unit, mirrored, looking_down_minus_z(5.0)), "the model transform mirrors it");
+  EXPECT_EQ(back_faces_seen_reason(true, unit, identity, looking_down_minus_z(1.4)),
+            "its bounding box crosses the near plane");
+  // An open mesh under a mirror near the eye: the first that fails.
+  EXPECT_EQ(back_faces_seen_reason(false, unit, mirrored, looking_down_minus_z(1.4)),
+            "the mesh is not closed and wound outward");
+  EXPECT_EQ(back_faces_seen_reason(true, unit, mirrored, looking_down_minus_z(1.4)), "the model transform mirrors it");
+}
+
 TEST(BackFacesHidden, ProceduralMeshesSayWhetherTheyAreClosedAndOutward) {
   EXPECT_TRUE(models::make_procedural("sphere").closed_outward);
   EXPECT_TRUE(models::make_procedural("icosphere").closed_outward);

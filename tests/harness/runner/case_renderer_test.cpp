@@ -51,6 +51,38 @@ TEST(RenderPlan, FaceNormalFallbackOnlyWhereNormalsCanVanish) {
   EXPECT_NE(sound.describe().find("no normal fallback"), std::string::npos) << sound.describe();
 }
 
+// --explain says whether the surface passes cull back faces, and why not:
+// a closed cube framed as suites frame it is culled; an open cylinder is not;
+// nor is the cube framed so tightly (margin 0.5, down its diagonal) that
+// its box crosses the near plane. (A mirroring transform, the third reason, no suite can write:
+// `scale` is positive; surface_pass_test checks its reason.) No GL context:
+// the plan needs only the mesh and the view.
+TEST(RenderPlan, ExplainSaysWhetherBackFacesAreCulledAndWhyNot) {
+  GlCaseRenderer renderer;
+  const auto explained = [&](const std::string& model, const std::string& camera) {
+    const std::string text = "[[case]]\nname = \"c\"\nmodel = { procedural = \"" + model +
+                             "\", tessellation = 2 }\nresolution = 48\nlighting = { model = \"gooch\" }\n" + camera;
+    return renderer.plan(suite::parse_suite(text, "/tmp/plan/suite.toml").cases.at(0)).describe();
+  };
+  const std::string cube = explained("cube", "");
+  EXPECT_NE(cube.find("(back faces culled in the surface passes: the mesh is closed and wound outward"),
+            std::string::npos)
+      << cube;
+  const std::string cylinder = explained("cylinder", "");
+  EXPECT_NE(cylinder.find("(back faces drawn in the surface passes: the mesh is not closed and wound outward)"),
+            std::string::npos)
+      << cylinder;
+  // Looking down the cube's diagonal, a corner reaches the whole radius R of
+  // its farthest vertex towards the eye, past the near plane at 0.75 R
+  // (1.5 times the framed radius, 0.5 R at margin 0.5).
+  const std::string close = explained("cube", "camera = { margin = 0.5, view_direction = [-1, -1, -1] }\n");
+  EXPECT_NE(close.find("(back faces drawn in the surface passes: its bounding box crosses the near plane)"),
+            std::string::npos)
+      << close;
+  // The plan without the mesh does not guess.
+  EXPECT_EQ(plan_case(make_case("gooch", false, 1)).describe().find("back faces"), std::string::npos);
+}
+
 class GlCaseRendererTest : public testing::GlTest {};
 
 // Renders `c` and returns what GL counted while it did.
