@@ -1,33 +1,24 @@
 #include "harness/bench/bench.h"
 
+#include "harness/bench/bench_floor.h"
 #include "harness/bench/bench_output.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <memory>
 #include <tuple>
 
 #include "harness/compare/flip.h"
 #include "harness/compare/image_compare.h"
 #include "harness/compare/line_coverage.h"
 #include "harness/core/error.h"
-#include "harness/gl/gl.h"
-#include "harness/render/gpu_mesh.h"
-#include "harness/render/lighting_binding.h"
-#include "harness/render/program.h"
-#include "harness/render/render_target.h"
-#include "harness/render/shader_source.h"
-#include "harness/render/surface_pass.h"
 #include "harness/runner/case_truth.h"
 #include "harness/suite/suite_file.h"
 #include "lighting/models.h"
 #include "models/edge_extraction.h"
 
 namespace gooch::bench {
-
-using namespace gooch::gl;
 
 namespace {
 
@@ -96,91 +87,6 @@ double median_of(std::vector<double> v) {
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
-
-// The floors' GL objects: the constant-colour program, uploaded meshes per
-// model, and a render target kept while its spec holds.
-class FloorRenderer {
- public:
-  FloorRenderer()
-      : constant_({"bench_constant", render::compose_shader("harness/render/shaders/surface.vert"), "",
-                   render::compose_shader("harness/bench/constant.frag")}) {}
-
-  // One frame of the constant-colour floor: the case's geometry and target,
-  // one colour, in as many surface passes as the case draws with the same
-  // depth test and blend: a model with a highlight pass (SIG98 section 6's
-  // two-light approximation, lighting_binding.h draw_model) is compared with
-  // a floor that also draws the mesh a second time, blended, so its cost is
-  // the shading's and not the second pass's.
-  std::function<void()> constant_frame(const suite::CaseSpec& spec, const models::Mesh& mesh) {
-    const render::GpuMesh& gpu = upload(spec.model, mesh);
-    render::RenderTarget& t = target(spec);
-    const runner::CaseView view = runner::case_view(spec, mesh);
-    render::SurfaceFrame frame;
-    frame.model = view.model;
-    frame.camera = view.camera;
-    frame.light_direction = view.light;
-    // Back faces culled as the case renderer culls them, or the floor would
-    // rasterise twice the triangles the case does.
-    frame.cull_back_faces = render::back_faces_hidden(mesh.closed_outward, mesh.bounds(), view.model, view.camera);
-    const bool second_pass = runner::plan_case(spec).highlight_pass;
-    return [this, &gpu, &t, spec, frame, second_pass] {
-      clear(t, spec);
-      constant_.use();
-      constant_.set("u_color", glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
-      render::draw_surface(constant_, gpu, frame);
-      if (second_pass) {
-        // draw_model's highlight pass, the same calls.
-        constant_.set("u_color", glm::vec4(0.25f, 0.25f, 0.25f, 1.0f));
-        render::draw_highlight_blend(gpu, frame);
-      }
-      const ImageF image = t.read_float();
-      check_errors("constant-colour floor frame");
-    };
-  }
-
-  // One clear-only frame: the case's target cleared and read back.
-  std::function<void()> clear_frame(const suite::CaseSpec& spec) {
-    render::RenderTarget& t = target(spec);
-    return [&t, spec] {
-      clear(t, spec);
-      const ImageF image = t.read_float();
-      check_errors("clear-only floor frame");
-    };
-  }
-
- private:
-  static void clear(const render::RenderTarget& t, const suite::CaseSpec& spec) {
-    t.bind_for_drawing();
-    glDisable(GL_BLEND);
-    glClearColor(float(spec.background.x), float(spec.background.y), float(spec.background.z),
-                 float(spec.background.w));
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  }
-
-  const render::GpuMesh& upload(const suite::ModelSpec& model, const models::Mesh& mesh) {
-    auto& slot = meshes_[model.describe()];
-    if (!slot) slot = std::make_unique<render::GpuMesh>(mesh);
-    return *slot;
-  }
-
-  render::RenderTarget& target(const suite::CaseSpec& spec) {
-    // The target the case renders into, as its render plan allocates it.
-    const scene::TargetSpec want = runner::plan_case(spec).target;
-    const auto same = [&](const scene::TargetSpec& a) {
-      return a.width == want.width && a.height == want.height && a.color == want.color && a.depth == want.depth &&
-             a.samples == want.samples;
-    };
-    if (!target_ || !same(target_->spec())) {
-      target_.reset();
-      target_ = std::make_unique<render::RenderTarget>(want);
-    }
-    return *target_;
-  }
-
-  render::Program constant_;
-  std::map<std::string, std::unique_ptr<render::GpuMesh>> meshes_;
-  std::unique_ptr<render::RenderTarget> target_;
-};
 
 struct Errors {
   double rms = 0, max_error = 0, flip_mean = 0;

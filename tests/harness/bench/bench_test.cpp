@@ -14,6 +14,7 @@
 #include <set>
 
 #include "harness/bench/bench.h"
+#include "harness/bench/bench_floor.h"
 #include "harness/bench/bench_output.h"
 #include "harness/bench/bench_scale.h"
 #include "harness/core/error.h"
@@ -227,6 +228,55 @@ TEST_F(GlBench, ScaleModeSweepsTrianglesPixelsAndCasesAndPlotsThem) {
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
   EXPECT_TRUE(fs::exists(out / "scale.csv"));
   fs::remove_all(out);
+}
+
+// A case without lines on `model` (procedural), 48x48 at `samples`, seen
+// along `gaze`.
+suite::CaseSpec floor_case(const std::string& lighting, const std::string& model, int samples,
+                           const std::string& gaze) {
+  const std::string text = "[[case]]\nname = \"c\"\nmodel = { procedural = \"" + model +
+                           "\", tessellation = 2 }\nresolution = 48\nsamples = " + std::to_string(samples) +
+                           "\nlighting = { model = \"" + lighting + "\" }\nedges = false\ncamera = { view_direction = " +
+                           gaze + " }\n";
+  return suite::parse_suite(text, "/tmp/floor/suite.toml").cases.at(0);
+}
+
+// The fair floor draws what the case draws, as GL counts it: the same
+// primitives (GL_PRIMITIVES_GENERATED: the mesh once a surface pass, so two
+// passes for two-light's highlights and one for a one-pass model) and the
+// same samples passing the depth test (GL_SAMPLES_PASSED), which holds only
+// with the same depth test, culling and pass order. Seen from below (+z),
+// the sphere's rings are drawn far side first, so a floor that drew the back
+// faces the case culls would count the samples they pass (checked by
+// breaking the floor's culling: the counts then differ).
+TEST_F(GlBench, FairFloorDrawsTheCasesPassesWithItsDepthTestAndCulling) {
+  runner::GlCaseRenderer renderer(*context);
+  FloorRenderer floors;
+  // The sphere is closed (back faces culled), the cylinder open (drawn).
+  for (const std::string model : {"sphere", "cylinder"}) {
+    for (const std::string gaze : {"[0, 0, -1]", "[0, 0, 1]"}) {
+      for (const auto& [lighting, passes] :
+           {std::pair<std::string, int>{"two_light", 2}, {"gooch", 1}, {"metal", 1}}) {
+        for (int samples : {1, 4}) {
+          const suite::CaseSpec c = floor_case(lighting, model, samples, gaze);
+          const std::string what = model + " " + gaze + " " + lighting + " " + std::to_string(samples);
+          const models::Mesh& mesh = renderer.mesh(c.model);
+          const std::function<void()> floor = floors.constant_frame(c, mesh);
+          renderer.context().make_current();
+          testing::GlWorkQuery case_query;
+          renderer.render(c);
+          const testing::GlWork drawn = case_query.finish();
+          testing::GlWorkQuery floor_query;
+          floor();
+          const testing::GlWork floor_drawn = floor_query.finish();
+          EXPECT_EQ(drawn.primitives, std::uint64_t(passes) * mesh.triangle_count()) << what;
+          EXPECT_EQ(floor_drawn.primitives, drawn.primitives) << what;
+          EXPECT_GT(drawn.samples, 0u) << what;
+          EXPECT_EQ(floor_drawn.samples, drawn.samples) << what;
+        }
+      }
+    }
+  }
 }
 
 TEST_F(GlBench, TinyRunWritesWellFormedTablesAndPlot) {
