@@ -92,7 +92,9 @@ Mesh uv_sphere(int segments, int rings) {
 }
 
 Mesh icosphere(int subdivisions) {
-  require(subdivisions >= 0 && subdivisions <= 8, "icosphere: subdivisions must be in 0..8 (got " +
+  // 9 subdivisions are 5.2M triangles and 2.6M vertices, inside the mesh
+  // caps (models/mesh.h); 10 would be 21M, past them.
+  require(subdivisions >= 0 && subdivisions <= 9, "icosphere: subdivisions must be in 0..9 (got " +
                                                       std::to_string(subdivisions) + ")");
   Builder b("icosphere");
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
@@ -380,7 +382,8 @@ const std::vector<ProceduralShape>& procedural_shapes() {
   static const std::vector<ProceduralShape> shapes{
       {"sphere", {"uv_sphere"}, 64, {}, "unit UV sphere, 16L segments x 8L rings", nullptr, "",
        [](const P& p) { return uv_sphere(16 * p.level, 8 * p.level); }},
-      // icosphere(): 20 * 4^L triangles; the generator refuses more than 8.
+      // icosphere(): 20 * 4^L triangles; the generator takes 9 (5.2M, for
+      // `gooch bench --scale`: make_procedural_past_suite_levels), a suite 8.
       {"icosphere", {}, 8, {}, "unit sphere from an icosahedron, L subdivisions (20 * 4^L triangles)", nullptr, "",
        [](const P& p) { return icosphere(p.level); }},
       {"torus",
@@ -456,20 +459,44 @@ std::string procedural_params_error(const ProceduralShape& shape, const Procedur
   return shape.check ? shape.check(params) : "";
 }
 
-Mesh make_procedural(std::string_view name, const ProceduralParams& params) {
+namespace {
+
+const ProceduralShape& named_shape(std::string_view name) {
   const ProceduralShape* shape = find_procedural(name);
   if (!shape) {
     std::string valid;
     for (std::string_view n : procedural_names()) valid += (valid.empty() ? "" : ", ") + std::string(n);
     throw Error(ExitCode::input, "unknown procedural model '" + std::string(name) + "'; valid names: " + valid);
   }
-  if (const std::string why = procedural_params_error(*shape, params); !why.empty()) {
-    throw Error(ExitCode::input, "procedural model '" + std::string(name) + "': " + why);
-  }
-  Mesh mesh = shape->make(params);
+  return *shape;
+}
+
+Mesh generate(const ProceduralShape& shape, const ProceduralParams& params) {
+  Mesh mesh = shape.make(params);
   const MeshSanity sanity = check_mesh_sanity(mesh);
   mesh.closed_outward = sanity.orientation_known() && !sanity.wound_inward();
   return mesh;
+}
+
+}  // namespace
+
+Mesh make_procedural(std::string_view name, const ProceduralParams& params) {
+  const ProceduralShape& shape = named_shape(name);
+  if (const std::string why = procedural_params_error(shape, params); !why.empty()) {
+    throw Error(ExitCode::input, "procedural model '" + std::string(name) + "': " + why);
+  }
+  return generate(shape, params);
+}
+
+Mesh make_procedural_past_suite_levels(std::string_view name, const ProceduralParams& params) {
+  const ProceduralShape& shape = named_shape(name);
+  // Every check but the suite's level cap; the generator checks the level.
+  ProceduralParams within = params;
+  within.level = std::min(params.level, shape.max_level);
+  if (const std::string why = procedural_params_error(shape, within); !why.empty()) {
+    throw Error(ExitCode::input, "procedural model '" + std::string(name) + "': " + why);
+  }
+  return generate(shape, params);
 }
 
 std::string procedural_table_markdown() {

@@ -108,6 +108,16 @@ std::string procedural_params_error(const ProceduralShape& shape, const Procedur
 // refuses (procedural_params_error).
 Mesh make_procedural(std::string_view name, const ProceduralParams& params = {});
 
+// make_procedural without the suite's level cap (max_level): the level is
+// checked by the shape's generator alone, so `gooch bench --scale` can sweep
+// the icosphere to 9 subdivisions (5.2M triangles) while a suite stops at 8.
+// Everything else is checked as make_procedural checks it, and the mesh is
+// the one make_procedural builds at a level both accept. Throws
+// gooch::Error(ExitCode::input) as make_procedural does, or the generator's
+// refusal of the level (the icosphere's above 9; a shape whose generator has
+// no cap of its own builds what it is asked, so the caller picks the level).
+Mesh make_procedural_past_suite_levels(std::string_view name, const ProceduralParams& params);
+
 // The shapes, their levels and options as the Markdown docs/suite-format.md
 // holds (a test compares the two).
 std::string procedural_table_markdown();

@@ -6,6 +6,7 @@
 
 #include "harness/bench/bench.h"
 #include "harness/runner/suite_runner.h"
+#include "models/procedural.h"
 
 namespace gooch::bench {
 
@@ -31,6 +32,11 @@ ScaleFit fit_log_log(const std::vector<ScalePoint>& points, const std::string& s
   if (n < 2 || d <= 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   const double slope = (n * sxy - sx * sy) / d;
   return {slope, (sy - slope * sx) / n};
+}
+
+const std::vector<int>& triangle_levels(bool quick) {
+  static const std::vector<int> full{5, 6, 7, 8, 9}, small{1, 2};
+  return quick ? small : full;
 }
 
 namespace {
@@ -68,12 +74,19 @@ std::vector<ScalePoint> run_scale(const suite::Suite& suite, const suite::CaseSp
   {  // triangles: icospheres, 20 * 4^L triangles
     std::vector<double> sizes;
     std::vector<std::function<void()>> frames;
-    for (int level : options.quick ? std::vector<int>{1, 2} : std::vector<int>{5, 6, 7, 8}) {
+    for (int level : triangle_levels(options.quick)) {
       suite::CaseSpec s = base;
       s.model = suite::ModelSpec{};
       s.model.procedural = "icosphere";
       s.model.tessellation = level;
-      sizes.push_back(double(renderer.mesh(s.model).triangle_count()));
+      // Built by the generator itself, past the 8 subdivisions a suite
+      // accepts (its parse-time limit stays), and handed to the renderer;
+      // every level the same way, so the quick sweep takes this path too.
+      models::ProceduralParams params;
+      params.level = level;
+      const models::Mesh& mesh =
+          renderer.adopt_mesh(s.model, models::make_procedural_past_suite_levels("icosphere", params));
+      sizes.push_back(double(mesh.triangle_count()));
       frames.push_back([&renderer, s] { renderer.render(s); });
     }
     measure("triangles", sizes, frames, options.repeat, options.console, points);

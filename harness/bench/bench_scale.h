@@ -2,8 +2,9 @@
 // `gooch bench --scale`: how a case's cost grows with its size, so that a
 // change in how cost grows (a quadratic step in mesh preparation, a per-case
 // cost that creeps up) shows at a glance. Three sweeps around one case:
-// - triangles: the case drawn on icospheres of 5 to 8 subdivisions (20k to
-//   1.3M triangles, the largest procedural mesh a suite accepts), with the
+// - triangles: the case drawn on icospheres of 5 to 9 subdivisions (20k to
+//   5.2M triangles; a suite accepts 8, 1.3M, so the sweep builds them through
+//   the generator, models::make_procedural_past_suite_levels), with the
 //   case's own lighting, edges, samples and a 512x512 target; the frame
 //   includes per-view silhouettes and line setup where the case draws lines;
 // - pixels: the case's own mesh at 256^2 to 4096^2;
@@ -43,6 +44,9 @@ struct ScaleFit {
   double slope = 0, intercept = 0;
 };
 ScaleFit fit_log_log(const std::vector<ScalePoint>& points, const std::string& sweep);
+
+// The icosphere subdivisions of the triangle sweep: 5 to 9, or 1 and 2 quick.
+const std::vector<int>& triangle_levels(bool quick);
 
 // The sweeps' names, in order.
 const std::vector<std::string>& scale_sweeps();

@@ -33,7 +33,7 @@ Run add_bench_command(CLI::App& app) {
   app.add_option("--out", o->out, "folder for bench.csv, bench.json, bench.png and index.html (default out/bench/<suite>)");
   app.add_flag("--quick", o->bench.quick, "tiny resolutions and two values a knob (for tests)");
   app.add_flag("--scale", o->scale,
-               "instead of the knobs: time against size for the first case (--case), triangles 20k-1.3M, pixels "
+               "instead of the knobs: time against size for the first case (--case), triangles 20k-5.2M, pixels "
                "256^2-4096^2, 1-32 cases a suite; scale.csv, scale.json and scale.png (log-log, fitted slopes)");
   add_read_outside_suite_option(app, o->load);
   app.add_option("--knobs", o->bench.knobs,

@@ -187,6 +187,18 @@ gl::Context& GlCaseRenderer::gl_context() {
   return *context_;
 }
 
+namespace {
+
+// A model's entry's mesh-derived fields, once.
+template <typename Entry>
+void measure_mesh(Entry& e) {
+  const profile::Scope timed(profile::Stage::mesh_checks);
+  e.normals_can_vanish = models::interpolated_normals_can_vanish(e.mesh);
+  e.bounds = e.mesh.bounds();
+}
+
+}  // namespace
+
 GlCaseRenderer::ModelEntry& GlCaseRenderer::model_entry(const suite::ModelSpec& model) {
   std::lock_guard<std::mutex> lock(models_mutex_);
   const std::string key = model.describe();
@@ -194,13 +206,21 @@ GlCaseRenderer::ModelEntry& GlCaseRenderer::model_entry(const suite::ModelSpec& 
   if (it == models_.end()) {
     ModelEntry e;
     e.mesh = load_case_mesh(model, mesh_cache_ ? &*mesh_cache_ : nullptr, &e.cache_key);
-    const profile::Scope timed(profile::Stage::mesh_checks);
-    e.normals_can_vanish = models::interpolated_normals_can_vanish(e.mesh);
-    e.bounds = e.mesh.bounds();
+    measure_mesh(e);
     ++counts_.meshes_loaded;
     it = models_.emplace(key, std::move(e)).first;
   }
   return it->second;
+}
+
+const models::Mesh& GlCaseRenderer::adopt_mesh(const suite::ModelSpec& model, models::Mesh mesh) {
+  std::lock_guard<std::mutex> lock(models_mutex_);
+  const std::string key = model.describe();
+  if (models_.count(key)) throw Error(ExitCode::internal, "adopt_mesh: model " + key + " already has a mesh");
+  ModelEntry e;
+  e.mesh = std::move(mesh);
+  measure_mesh(e);
+  return models_.emplace(key, std::move(e)).first->second.mesh;
 }
 
 const models::Mesh& GlCaseRenderer::mesh(const suite::ModelSpec& model) { return model_entry(model).mesh; }

@@ -120,6 +120,12 @@ class GlCaseRenderer {
 
   // Cached per model (key: ModelSpec::describe()).
   const models::Mesh& mesh(const suite::ModelSpec& model);
+  // Takes `mesh` as the mesh of `model`, which is then not loaded: `gooch
+  // bench --scale` hands it icospheres past the levels a suite accepts
+  // (models::make_procedural_past_suite_levels). Throws gooch::Error
+  // (ExitCode::internal) when `model` already has a mesh here. Returns the
+  // mesh as kept.
+  const models::Mesh& adopt_mesh(const suite::ModelSpec& model, models::Mesh mesh);
   const models::EdgeClassification& edges(const suite::ModelSpec& model, double crease_angle_degrees);
 
   // What the renderer made and drew, counted where the GL work is done (the

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "harness/core/error.h"
 #include "models/edge_extraction.h"
 
@@ -109,6 +111,40 @@ TEST(Procedural, UnknownNameListsTheValidOnes) {
   }
   EXPECT_THROW(make_procedural("cube", level(0)), Error);
   EXPECT_THROW(flanged_shaft(12), Error);
+}
+
+// What the suite caps at parse time (max_level, the icosphere's 8) only
+// `gooch bench --scale` passes, through the generator's own limit (9, 5.2M
+// triangles; not built here: the bench's full sweep builds it). Within the
+// cap it is make_procedural's mesh; every other check stays.
+std::string error_of(const std::function<Mesh()>& make) {
+  try {
+    make();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::input);
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Procedural, PastTheSuiteLevelsOnlyTheGeneratorLimitsTheLevel) {
+  const Mesh within = make_procedural_past_suite_levels("icosphere", level(3));
+  const Mesh suite = make_procedural("icosphere", level(3));
+  EXPECT_EQ(within.positions, suite.positions);
+  EXPECT_EQ(within.indices, suite.indices);
+  EXPECT_TRUE(within.closed_outward);
+  EXPECT_EQ(find_procedural("icosphere")->max_level, 8);
+  EXPECT_NE(error_of([] { return make_procedural("icosphere", level(9)); }).find("outside 1..8"), std::string::npos);
+  EXPECT_NE(error_of([] { return make_procedural_past_suite_levels("icosphere", level(10)); }).find("0..9 (got 10)"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { return make_procedural_past_suite_levels("icosphere", level(0)); }).find("outside 1..8"),
+            std::string::npos);
+  ProceduralParams crossing = level(65);  // past the torus's 64, and its tube crossing the axis
+  crossing.torus_minor_radius = 2.0;
+  EXPECT_NE(error_of([&] { return make_procedural_past_suite_levels("torus", crossing); }).find("minor_radius"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { return make_procedural_past_suite_levels("dodecahedron", level(1)); }).find("valid names"),
+            std::string::npos);
 }
 
 }  // namespace

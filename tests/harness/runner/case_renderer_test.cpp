@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "harness/runner/case_renderer.h"
+#include "harness/core/error.h"
 #include "harness/suite/suite_file.h"
+#include "models/procedural.h"
 #include "tests/support/gl_test.h"
 
 namespace gooch::runner {
@@ -81,6 +83,22 @@ TEST(RenderPlan, ExplainSaysWhetherBackFacesAreCulledAndWhyNot) {
       << close;
   // The plan without the mesh does not guess.
   EXPECT_EQ(plan_case(make_case("gooch", false, 1)).describe().find("back faces"), std::string::npos);
+}
+
+// A mesh handed to the renderer is the model's mesh: nothing is loaded, and
+// a second one for the same model is refused.
+TEST(CaseRenderer, AdoptedMeshIsTheModelsMeshAndNotLoaded) {
+  GlCaseRenderer renderer;
+  suite::ModelSpec model;
+  model.procedural = "icosphere";
+  model.tessellation = 2;
+  models::Mesh mesh = models::make_procedural("icosphere", {1});
+  const std::size_t triangles = mesh.triangle_count();
+  const models::Mesh& kept = renderer.adopt_mesh(model, std::move(mesh));
+  EXPECT_EQ(&renderer.mesh(model), &kept);
+  EXPECT_EQ(renderer.mesh(model).triangle_count(), triangles);  // level 1's, not the spec's level 2
+  EXPECT_EQ(renderer.counts().meshes_loaded, 0);
+  EXPECT_THROW(renderer.adopt_mesh(model, models::make_procedural("icosphere", {1})), Error);
 }
 
 class GlCaseRendererTest : public testing::GlTest {};
