@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <future>
 #include <optional>
 #include <sstream>
+#include <system_error>
 
 #include "harness/core/error.h"
 #include "harness/core/printf_text.h"
@@ -366,6 +368,31 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   if (spec.shader && !shader_warnings_.count(spec.name)) prepare(spec);
   const render::Program* prog = spec.shader ? nullptr : &program(spec, plan);
 
+  // The case's edge work (its classification, from the mesh cache or
+  // computed, then this view's silhouettes) runs on a second thread while
+  // this one draws the surface: llvmpipe's front end (vertex shading and
+  // binning) is single-threaded, so a big draw leaves the second core partly
+  // idle. It touches no GL and reads the model's entry only through edges(),
+  // under models_mutex_. Joined before the line pass (and, through the
+  // future's destructor, before spec and view go on any other way out); its
+  // stages are another thread's in the profile, the join is the main
+  // thread's `wait`.
+  const auto lines_of_view = [this, &spec, &view] {
+    return case_lines(spec, edges(spec.model, spec.edges.crease_angle_degrees), view);
+  };
+  std::future<models::EdgeSegments> lines_ahead;
+  if (plan.capsule_lines) {
+    const int case_index = profile::current_case();
+    try {
+      lines_ahead = std::async(std::launch::async, [&lines_of_view, case_index] {
+        const profile::CaseScope in_case(case_index);
+        return lines_of_view();
+      });
+    } catch (const std::system_error&) {
+      // No thread to be had: the lines are found after the draw, on this one.
+    }
+  }
+
   std::optional<profile::Scope> stage(std::in_place, profile::Stage::draw);
   t.bind_for_drawing();
   glDisable(GL_BLEND);
@@ -398,7 +425,11 @@ ImageF GlCaseRenderer::render(const suite::CaseSpec& spec) {
   stage.reset();
 
   if (plan.capsule_lines) {
-    models::EdgeSegments segments = case_lines(spec, edges(spec.model, spec.edges.crease_angle_degrees), view);
+    models::EdgeSegments segments = [&] {
+      if (!lines_ahead.valid()) return lines_of_view();
+      const profile::Scope waiting(profile::Stage::wait);
+      return lines_ahead.get();
+    }();
     const profile::Scope timed(profile::Stage::lines);
     if (!plan.silhouette_extraction) segments.silhouettes.clear();  // the back-face pass draws them
     if (!lines_) lines_ = std::make_unique<render::LinePass>();

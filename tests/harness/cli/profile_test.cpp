@@ -81,12 +81,19 @@ TEST_F(GlProfile, MainThreadStagesAddUpToTheWallTime) {
   EXPECT_LE(main, wall + 1.0) << "a stage was counted twice";
   EXPECT_GE(main, wall - 0.05 * (wall - start_up) - 20.0)
       << "unaccounted: " << wall - main << " ms of " << wall << "\n" << r.out;
-  // The GL stages ran on the main thread; decoding, comparing and encoding on the worker.
-  for (const char* stage : {"context", "program compile", "mesh generate", "weld and adjacency",
-                            "edge classification", "silhouettes", "upload", "draw", "lines", "resolve", "readback"}) {
+  // The GL stages ran on the main thread; decoding, comparing and encoding
+  // on the worker; a case's edge work on its own thread while the surface
+  // was drawn (the main thread only waited for it).
+  for (const char* stage : {"context", "program compile", "mesh generate", "upload", "draw", "lines", "resolve",
+                            "readback", "wait for worker"}) {
     EXPECT_GT(stage_ms(p["stages"], stage, "main_ms"), 0.0) << stage;
   }
-  for (const char* stage : {"compare", "encode"}) EXPECT_GT(stage_ms(p["stages"], stage, "other_ms"), 0.0) << stage;
+  for (const char* stage : {"compare", "encode", "weld and adjacency", "edge classification", "silhouettes"}) {
+    EXPECT_GT(stage_ms(p["stages"], stage, "other_ms"), 0.0) << stage;
+  }
+  for (const char* stage : {"weld and adjacency", "edge classification", "silhouettes"}) {
+    EXPECT_EQ(stage_ms(p["stages"], stage, "main_ms"), 0.0) << stage;
+  }
   EXPECT_GT(other, 0.0);
 
   // Per case: each case's own stages, in results.json and in the report.
@@ -95,6 +102,12 @@ TEST_F(GlProfile, MainThreadStagesAddUpToTheWallTime) {
     ASSERT_TRUE(c.contains("profile")) << c["name"];
     EXPECT_GT(stage_ms(c["profile"], "draw", "main_ms"), 0.0) << c["name"];
     EXPECT_GT(stage_ms(c["profile"], "readback", "main_ms"), 0.0) << c["name"];
+    // The edge thread's time is its case's (per case, main_ms holds both threads').
+    if (c["name"] == "b") {
+      EXPECT_LE(stage_ms(c["profile"], "silhouettes", "main_ms"), 0.0);
+    } else {
+      EXPECT_GT(stage_ms(c["profile"], "silhouettes", "main_ms"), 0.0) << c["name"];
+    }
   }
   const std::string html = testing::slurp(dir / "out" / "index.html");
   EXPECT_NE(html.find("class=\"profile\""), std::string::npos);
