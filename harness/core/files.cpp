@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <climits>
 #include <cstring>
+#include <functional>
 #include <ctime>
 #include <mutex>
 #include <set>
@@ -317,12 +319,13 @@ void DurableBatch::commit_locked() {
   for (const auto& [dir, target] : dirs) sync_directory(dir, target);
 }
 
-std::string read_input_file(const fs::path& path, std::uint64_t max_bytes, std::string_view what) {
+void read_input_chunks(const fs::path& path, std::uint64_t max_bytes, std::string_view what,
+                       const std::function<void(std::string_view)>& chunk, std::uint64_t* size_hint) {
   struct stat st;
   const Fd fd = open_checked(path, max_bytes, what, st);
-  std::string bytes;
-  bytes.reserve(std::size_t(st.st_size));
+  if (size_hint) *size_hint = std::uint64_t(st.st_size);
   char buf[1 << 16];
+  std::uint64_t total = 0;
   for (;;) {
     const ssize_t n = ::read(fd.get(), buf, sizeof buf);
     if (n < 0) {
@@ -330,13 +333,53 @@ std::string read_input_file(const fs::path& path, std::uint64_t max_bytes, std::
       refuse_input(path, what, os_error(errno));
     }
     if (n == 0) break;
-    if (bytes.size() + std::size_t(n) > max_bytes) {
+    total += std::uint64_t(n);
+    if (total > max_bytes) {
       refuse_input(path, what, "it grew past the " + describe_size(max_bytes) + " limit for a " + std::string(what) +
                                    " while it was read");
     }
-    bytes.append(buf, std::size_t(n));
+    chunk(std::string_view(buf, std::size_t(n)));
   }
+}
+
+std::string read_input_file(const fs::path& path, std::uint64_t max_bytes, std::string_view what) {
+  std::string bytes;
+  std::uint64_t size = 0;
+  bool first = true;
+  read_input_chunks(
+      path, max_bytes, what,
+      [&](std::string_view c) {
+        if (first) bytes.reserve(std::size_t(size));
+        first = false;
+        bytes.append(c);
+      },
+      &size);
   return bytes;
+}
+
+MappedInput::~MappedInput() {
+  if (data_) ::munmap(data_, size_);
+}
+
+MappedInput& MappedInput::operator=(MappedInput&& other) noexcept {
+  if (this != &other) {
+    if (data_) ::munmap(data_, size_);
+    data_ = other.data_;
+    size_ = other.size_;
+    other.data_ = nullptr;
+    other.size_ = 0;
+  }
+  return *this;
+}
+
+MappedInput map_input_file(const fs::path& path, std::uint64_t max_bytes, std::string_view what) {
+  struct stat st;
+  const Fd fd = open_checked(path, max_bytes, what, st);
+  const auto size = std::size_t(st.st_size);
+  if (size == 0) return {};
+  void* data = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd.get(), 0);
+  if (data == MAP_FAILED) refuse_input(path, what, os_error(errno));
+  return {data, size};
 }
 
 std::uint64_t check_input_file(const fs::path& path, std::uint64_t max_bytes, std::string_view what) {

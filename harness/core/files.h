@@ -8,15 +8,17 @@
 // written. Images are encoded into memory first (image_io.h) and handed over
 // as bytes.
 //
-// Reading (read_input_file, check_input_file): every input file (suite,
-// mesh, reference and other images, results.json, incremental state) is
-// opened without blocking and must be a regular file of bounded size, so a
-// FIFO, /dev/zero, a socket or a directory given as an input is refused at
-// once instead of hanging the command or reading until memory runs out.
+// Reading (read_input_file, read_input_chunks, map_input_file,
+// check_input_file): every input file (suite, mesh, reference and other
+// images, results.json, incremental state, the mesh cache) is opened
+// without blocking and must be a regular file of bounded size, so a FIFO,
+// /dev/zero, a socket or a directory given as an input is refused at once
+// instead of hanging the command or reading until memory runs out.
 
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <string_view>
@@ -134,6 +136,43 @@ inline constexpr std::uint64_t kMaxImageFileBytes = std::uint64_t(2) << 30;     
 // (No such file or directory, Permission denied, Too many levels of symbolic
 // links, File name too long, ...).
 std::string read_input_file(const std::filesystem::path& path, std::uint64_t max_bytes, std::string_view what);
+// The same file handed to `chunk` piece by piece (64 KiB at a time), with
+// the same checks, for a caller that only streams it (a hash): no copy of
+// the whole file in memory. `size_hint` (when given) receives the size the
+// opened file had, before its first chunk.
+void read_input_chunks(const std::filesystem::path& path, std::uint64_t max_bytes, std::string_view what,
+                       const std::function<void(std::string_view)>& chunk, std::uint64_t* size_hint = nullptr);
+
+// The whole of the input file `path` mapped read-only (mmap, MAP_PRIVATE,
+// pages populated at once) instead of read: the same checks and messages as
+// read_input_file. For big files that are parsed in place and dropped (the
+// mesh cache's files, hundreds of MB): reading one copies every page into
+// fresh memory, and the first touch of fresh memory is what a big load
+// costs on a loaded host (about 30 us a 4 KiB page measured here); a mapping
+// shares the page cache's pages. Hand-written (a few POSIX calls) rather
+// than Boost.Iostreams' mapped_file: one more library for 30 lines.
+// A mapped file truncated by another process while it is mapped raises
+// SIGBUS on access; only use it for files that gooch replaces by rename
+// (write_file_atomically), never for the user's own inputs.
+class MappedInput {
+ public:
+  MappedInput() = default;
+  MappedInput(void* data, std::size_t size) : data_(data), size_(size) {}
+  ~MappedInput();
+  MappedInput(MappedInput&& other) noexcept : data_(other.data_), size_(other.size_) {
+    other.data_ = nullptr;
+    other.size_ = 0;
+  }
+  MappedInput& operator=(MappedInput&& other) noexcept;
+  MappedInput(const MappedInput&) = delete;
+  MappedInput& operator=(const MappedInput&) = delete;
+  std::string_view bytes() const { return {static_cast<const char*>(data_), size_}; }
+
+ private:
+  void* data_ = nullptr;  // nullptr for an empty file
+  std::size_t size_ = 0;
+};
+MappedInput map_input_file(const std::filesystem::path& path, std::uint64_t max_bytes, std::string_view what);
 
 // The checks of read_input_file without reading, for a library that opens
 // the file by path itself; returns the file's size. Between this check and

@@ -72,7 +72,7 @@ std::size_t bytes_of(const std::vector<T>& v) {
 // Reads what Writer wrote; every read checked against the bytes left.
 class Reader {
  public:
-  Reader(const std::string& bytes, std::size_t begin, std::size_t end) : p_(bytes.data() + begin), end_(bytes.data() + end) {}
+  Reader(std::string_view bytes, std::size_t begin, std::size_t end) : p_(bytes.data() + begin), end_(bytes.data() + end) {}
   template <typename T>
   bool get(T& v) {
     if (std::size_t(end_ - p_) < sizeof v) return false;
@@ -111,7 +111,7 @@ class Reader {
 };
 
 // The payload of a file of `kind`, or "" and `why`.
-bool open_payload(const std::string& bytes, std::uint32_t kind, std::size_t& begin, std::size_t& end, std::string& why) {
+bool open_payload(std::string_view bytes, std::uint32_t kind, std::size_t& begin, std::size_t& end, std::string& why) {
   if (bytes.size() < kHeaderBytes + 8 || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
     why = "not a gooch mesh cache file";
     return false;
@@ -147,11 +147,12 @@ bool open_payload(const std::string& bytes, std::uint32_t kind, std::size_t& beg
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-// Read once, or "" when absent; a file that cannot be read counts as corrupt.
-std::optional<std::string> read_cache_file(const fs::path& path, std::string* why) {
+// Mapped (files.h: the cache's files are only ever replaced by rename), or
+// nullopt when absent; a file that cannot be read counts as corrupt.
+std::optional<MappedInput> read_cache_file(const fs::path& path, std::string* why) {
   if (!input_exists(path)) return std::nullopt;
   try {
-    return read_input_file(path, kMaxCacheFileBytes, "mesh cache file");
+    return map_input_file(path, kMaxCacheFileBytes, "mesh cache file");
   } catch (const Error& e) {
     if (why) *why = e.what();
     return std::nullopt;
@@ -168,16 +169,15 @@ void store(const fs::path& folder, const fs::path& path, const std::string& byte
 }  // namespace
 
 std::string MeshCache::mesh_key(const fs::path& file, const models::ImportOptions& o) {
-  std::string bytes;
-  try {
-    bytes = read_input_file(file, kMaxMeshFileBytes, "mesh file");
-  } catch (const Error&) {
-    return "";
-  }
   Xxh3Sink h;
   const auto feed = [&](const auto& v) { h.bytes(&v, sizeof v); };
   feed(kMeshCacheFormat);
-  h.bytes(bytes.data(), bytes.size());
+  // Streamed into the hash: the import reads the file again only on a miss.
+  try {
+    read_input_chunks(file, kMaxMeshFileBytes, "mesh file", [&](std::string_view c) { h.bytes(c.data(), c.size()); });
+  } catch (const Error&) {
+    return "";
+  }
   h.bytes(file.string().data(), file.string().size());  // the mesh's name is its path
   feed(o.normalize);
   feed(o.crease_angle_degrees);
@@ -217,7 +217,7 @@ std::string serialize_mesh(const models::Mesh& m) {
   return w.finish(kKindMesh);
 }
 
-std::optional<models::Mesh> deserialize_mesh(const std::string& bytes, std::string& why) {
+std::optional<models::Mesh> deserialize_mesh(std::string_view bytes, std::string& why) {
   std::size_t begin = 0, end = 0;
   if (!open_payload(bytes, kKindMesh, begin, end, why)) return std::nullopt;
   Reader r(bytes, begin, end);
@@ -278,7 +278,7 @@ std::string serialize_edges(const models::EdgeClassification& e) {
   return w.finish(kKindEdges);
 }
 
-std::optional<models::EdgeClassification> deserialize_edges(const std::string& bytes, std::string& why) {
+std::optional<models::EdgeClassification> deserialize_edges(std::string_view bytes, std::string& why) {
   std::size_t begin = 0, end = 0;
   if (!open_payload(bytes, kKindEdges, begin, end, why)) return std::nullopt;
   Reader r(bytes, begin, end);
@@ -353,20 +353,20 @@ std::optional<models::EdgeClassification> deserialize_edges(const std::string& b
 
 std::optional<models::Mesh> MeshCache::load_mesh(const std::string& key, std::string* why) const {
   const profile::Scope timed(profile::Stage::mesh_cache);
-  const std::optional<std::string> bytes = read_cache_file(mesh_path(key), why);
-  if (!bytes) return std::nullopt;
+  const std::optional<MappedInput> file = read_cache_file(mesh_path(key), why);
+  if (!file) return std::nullopt;
   std::string reason;
-  std::optional<models::Mesh> m = deserialize_mesh(*bytes, reason);
+  std::optional<models::Mesh> m = deserialize_mesh(file->bytes(), reason);
   if (!m && why) *why = mesh_path(key).string() + ": " + reason;
   return m;
 }
 
 std::optional<models::EdgeClassification> MeshCache::load_edges(const std::string& key, std::string* why) const {
   const profile::Scope timed(profile::Stage::mesh_cache);
-  const std::optional<std::string> bytes = read_cache_file(edges_path(key), why);
-  if (!bytes) return std::nullopt;
+  const std::optional<MappedInput> file = read_cache_file(edges_path(key), why);
+  if (!file) return std::nullopt;
   std::string reason;
-  std::optional<models::EdgeClassification> e = deserialize_edges(*bytes, reason);
+  std::optional<models::EdgeClassification> e = deserialize_edges(file->bytes(), reason);
   if (!e && why) *why = edges_path(key).string() + ": " + reason;
   return e;
 }

@@ -6,7 +6,9 @@
 // project's loaded 2-core VMs and 0.1-0.2 s to read from the cache; its
 // edges take about as long to read (1-2.4 s) as to compute (0.3-2.1 s)
 // there, both dominated by first touches of fresh memory (README, "Where
-// the time goes").
+// the time goes"). So the cache's files are mapped, not read into memory
+// (files.h, map_input_file), and the key streams the mesh file through the
+// hash.
 //
 // Keys: XXH3 of the mesh file's bytes, the import options, and for edges
 // the edge options, with kMeshCacheFormat (bump it whenever import_mesh,
@@ -22,6 +24,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "models/edge_extraction.h"
 #include "models/mesh.h"
@@ -59,7 +62,7 @@ class MeshCache {
 std::string serialize_mesh(const models::Mesh& mesh);
 std::string serialize_edges(const models::EdgeClassification& edges);
 // nullopt and `why` for anything that fails a check.
-std::optional<models::Mesh> deserialize_mesh(const std::string& bytes, std::string& why);
-std::optional<models::EdgeClassification> deserialize_edges(const std::string& bytes, std::string& why);
+std::optional<models::Mesh> deserialize_mesh(std::string_view bytes, std::string& why);
+std::optional<models::EdgeClassification> deserialize_edges(std::string_view bytes, std::string& why);
 
 }  // namespace gooch::runner

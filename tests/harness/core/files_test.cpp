@@ -250,6 +250,41 @@ TEST_F(Files, ReadsARegularFileWhole) {
   EXPECT_EQ(check_input_file(dir / "suite.toml", kMaxSuiteFileBytes, "suite file"), 11u);
 }
 
+// The mapped and the streamed reads see the bytes read_input_file reads:
+// binary, across several 64 KiB chunks, and an empty file.
+TEST_F(Files, MapsAndStreamsTheSameBytesAsItReads) {
+  std::string bytes;
+  for (int i = 0; i < 200000; ++i) bytes += char((i * 131 + i / 7) & 0xff);
+  put(dir / "cache.bin", bytes);
+  put(dir / "empty.bin", "");
+  for (const char* name : {"cache.bin", "empty.bin"}) {
+    const fs::path path = dir / name;
+    const std::string read = read_input_file(path, kMaxMeshFileBytes, "mesh file");
+    EXPECT_EQ(read.size(), fs::file_size(path)) << name;
+    const MappedInput mapped = map_input_file(path, kMaxMeshFileBytes, "mesh cache file");
+    EXPECT_EQ(mapped.bytes(), read) << name;
+    std::string streamed;
+    std::size_t chunks = 0;
+    std::uint64_t size = 0;
+    read_input_chunks(
+        path, kMaxMeshFileBytes, "mesh file",
+        [&](std::string_view c) {
+          EXPECT_FALSE(c.empty());
+          streamed.append(c);
+          ++chunks;
+        },
+        &size);
+    EXPECT_EQ(streamed, read) << name;
+    EXPECT_EQ(size, read.size()) << name;
+    EXPECT_EQ(chunks, (read.size() + 65535) / 65536) << name;
+  }
+  // A mapping moved keeps its bytes; the one moved from holds none.
+  MappedInput a = map_input_file(dir / "cache.bin", kMaxMeshFileBytes, "mesh cache file");
+  MappedInput b = std::move(a);
+  EXPECT_TRUE(a.bytes().empty());
+  EXPECT_EQ(b.bytes(), bytes);
+}
+
 // Each of these once hung a command, or read until memory ran out.
 TEST_F(Files, RefusesWhatIsNotARegularFileWithoutBlocking) {
   ASSERT_EQ(mkfifo((dir / "fifo").c_str(), 0600), 0);
@@ -275,6 +310,14 @@ TEST_F(Files, RefusesWhatIsNotARegularFileWithoutBlocking) {
     const auto [code2, message2] = error_of([&] { (void)check_input_file(c.path, kMaxMeshFileBytes, "mesh file"); });
     EXPECT_EQ(code2, ExitCode::input) << c.path;
     EXPECT_NE(message2.find(c.kind), std::string::npos) << message2;
+    const auto [code3, message3] =
+        error_of([&] { (void)map_input_file(c.path, kMaxMeshFileBytes, "mesh cache file"); });
+    EXPECT_EQ(code3, ExitCode::input) << c.path;
+    EXPECT_EQ(message3, c.path.string() + ": cannot read the mesh cache file: " + c.kind);
+    const auto [code4, message4] = error_of(
+        [&] { read_input_chunks(c.path, kMaxMeshFileBytes, "mesh file", [](std::string_view) {}); });
+    EXPECT_EQ(code4, ExitCode::input) << c.path;
+    EXPECT_EQ(message4, c.path.string() + ": cannot read the mesh file: " + c.kind);
   }
   close(sock);
 }
@@ -287,6 +330,16 @@ TEST_F(Files, RefusesAFileOverItsCapBeforeReadingIt) {
   const auto [code, message] = error_of([&] { (void)read_input_file(big, kMaxMeshFileBytes, "mesh file"); });
   EXPECT_EQ(code, ExitCode::input);
   EXPECT_EQ(message, big.string() + ": cannot read the mesh file: 3.0 GiB, over the 1.0 GiB limit for a mesh file");
+  // Neither maps nor streams a byte of it.
+  const auto [code_m, message_m] = error_of([&] { (void)map_input_file(big, kMaxMeshFileBytes, "mesh file"); });
+  EXPECT_EQ(code_m, ExitCode::input);
+  EXPECT_EQ(message_m, message);
+  bool called = false;
+  const auto [code_c, message_c] = error_of(
+      [&] { read_input_chunks(big, kMaxMeshFileBytes, "mesh file", [&](std::string_view) { called = true; }); });
+  EXPECT_EQ(code_c, ExitCode::input);
+  EXPECT_EQ(message_c, message);
+  EXPECT_FALSE(called);
   put(dir / "eleven", "0123456789\n");
   const auto [code2, message2] = error_of([&] { (void)check_input_file(dir / "eleven", 10, "results file"); });
   EXPECT_EQ(code2, ExitCode::input);
