@@ -334,7 +334,7 @@ Run add_truth_command(CLI::App& app) {
       const profile::Scope timed(profile::Stage::suite_read);
       return suite::load_suite(o->suite, o->load);
     }();
-    const std::vector<const suite::CaseSpec*> cases = suite::select_cases(s, o->run.case_glob);
+    const std::vector<const suite::CaseSpec*> cases = suite::require_cases(s, o->run.case_glob);
     runner::check_truth_caps("--spp", o->spp, cases);
     const fs::path out = output_folder(s, o->out, "truth");
     std::error_code ec;

@@ -99,8 +99,10 @@ TEST(GlCli, ACaseMatchingNothingIsUsageNamingThePatternAndTheSuite) {
   const std::string paper = std::string(GOOCH_SOURCE_DIR) + "/references/paper";
   const std::string out = "/tmp/gooch-cli-no-case-" + std::to_string(getpid());
   const std::string message = "--case 'no-such-*,nor-this' matches no case of suite 'paper'";
-  for (const std::string command : {"render", "check", "bench", "bench --scale"}) {
-    const Result r = run_gooch(command + " " + paper + " --case 'no-such-*,nor-this' --out " + out);
+  // bless takes no --out: it writes only into the suite, and here nothing at all.
+  for (const std::string command : {"render", "check", "truth", "bench", "bench --scale", "bless"}) {
+    const std::string where = command == "bless" ? "" : " --out " + out;
+    const Result r = run_gooch(command + " " + paper + " --case 'no-such-*,nor-this'" + where);
     EXPECT_EQ(r.code, int(ExitCode::usage)) << command << ": " << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << command << ": " << r.err;
   }
