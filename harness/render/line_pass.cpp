@@ -1,8 +1,10 @@
 #include "harness/render/line_pass.h"
 
+#include <iterator>
 #include <vector>
 
 #include "harness/core/error.h"
+#include "harness/core/profile.h"
 #include "harness/render/shader_source.h"
 
 namespace gooch::render {
@@ -78,12 +80,81 @@ void LinePass::copy_depth(const scene::TargetSpec& target) {
   }
   // A multisample depth is resolved to one of each pixel's samples; the 3x3
   // window in the test absorbs the difference between samples.
+  GLint type = GL_NONE, name = 0;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(bound));  // the surface's framebuffer (the draw binding moved above)
+  glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+  if (type == GL_TEXTURE) {
+    glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
+  }
+  if (type == GL_TEXTURE && target.samples > 1) {  // RenderTarget's multisample depth
+    copy_depth_by_draw(GLuint(name), target);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(bound));
+    check_errors("line pass: copying the surface depth (a draw)");
+    return;
+  }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(bound));
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_.id());
   glBlitFramebuffer(0, 0, target.width, target.height, 0, 0, target.width, target.height, GL_DEPTH_BUFFER_BIT,
                     GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(bound));
   check_errors("line pass: copying the surface depth");
+}
+
+void LinePass::copy_depth_by_draw(GLuint multisample_depth, const scene::TargetSpec& target) {
+  if (!copy_program_) {
+    const profile::Scope timed(profile::Stage::program_compile);
+    copy_program_.emplace(ProgramSources{"depth copy", compose_shader("harness/render/shaders/resolve.vert"), "",
+                                         compose_shader("harness/render/shaders/depth_copy.frag")});
+    copy_vertices_ = gl::VertexArray::create();
+  }
+  // What the draw changes, put back after it.
+  GLint program = 0, vertex_array = 0, texture = 0, active_texture = 0, depth_func = GL_LESS;
+  GLint polygon_mode[2] = {GL_FILL, GL_FILL};
+  GLboolean depth_mask = GL_TRUE;
+  glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+  glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertex_array);
+  glGetIntegerv(GL_ACTIVE_TEXTURE, &active_texture);
+  glGetIntegerv(GL_DEPTH_FUNC, &depth_func);
+  glGetIntegerv(GL_POLYGON_MODE, polygon_mode);
+  glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
+  const GLenum switches[] = {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST,
+                             GL_POLYGON_OFFSET_FILL};
+  GLboolean was_enabled[std::size(switches)];
+  for (std::size_t i = 0; i < std::size(switches); ++i) {
+    was_enabled[i] = glIsEnabled(switches[i]);
+    glDisable(switches[i]);
+  }
+  glActiveTexture(GL_TEXTURE0);
+  glGetIntegerv(GL_TEXTURE_BINDING_2D_MULTISAMPLE, &texture);
+  // Depth is written only with the test on: GL_ALWAYS keeps every fragment.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glDepthMask(GL_TRUE);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_.id());
+  glViewport(0, 0, target.width, target.height);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, multisample_depth);
+  copy_program_->use();
+  copy_program_->set("u_depth_samples", 0);
+  glBindVertexArray(copy_vertices_.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  // Names deleted while bound (a program deleted in use stays current) are not bound again.
+  glBindVertexArray(glIsVertexArray(GLuint(vertex_array)) ? GLuint(vertex_array) : 0);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, glIsTexture(GLuint(texture)) ? GLuint(texture) : 0);
+  glActiveTexture(GLenum(active_texture));
+  glUseProgram(glIsProgram(GLuint(program)) ? GLuint(program) : 0);
+  glPolygonMode(GL_FRONT_AND_BACK, GLenum(polygon_mode[0]));
+  glDepthMask(depth_mask);
+  glDepthFunc(GLenum(depth_func));
+  for (std::size_t i = 0; i < std::size(switches); ++i) {
+    if (was_enabled[i]) {
+      glEnable(switches[i]);
+    } else {
+      glDisable(switches[i]);
+    }
+  }
 }
 
 int LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& camera, const glm::dmat4& model,

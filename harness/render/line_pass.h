@@ -30,6 +30,7 @@
 // hidden except within about one pixel of an occluding outline.
 
 #include <glm/glm.hpp>
+#include <optional>
 
 #include "harness/gl/gl.h"
 #include "harness/gl/gl_object.h"
@@ -67,10 +68,19 @@ class LinePass {
   // none when there is nothing to draw.
   int draw(const models::EdgeSegments& lines, const scene::Camera& camera, const glm::dmat4& model, const scene::TargetSpec& target,
             const LineStyle& style);
+  // The copy of the surface depth that the last draw tested against (a
+  // single-sample depth texture; none before the first draw with a depth).
+  const gl::Texture& depth_copy() const { return depth_texture_; }
 
  private:
   void copy_depth(const scene::TargetSpec& target);
+  // A multisample depth texture copied by a draw of sample 0 (Mesa compiles
+  // its depth blit's shader anew in every process; this program is in the
+  // shader cache); other depth attachments are blitted.
+  void copy_depth_by_draw(GLuint multisample_depth, const scene::TargetSpec& target);
   Program program_;
+  std::optional<Program> copy_program_;  // made on the first copy by a draw
+  gl::VertexArray copy_vertices_;         // empty: the copy's triangle comes from gl_VertexID
   gl::VertexArray vao_;
   gl::Buffer vertices_;
   gl::Texture depth_texture_;

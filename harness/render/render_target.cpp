@@ -1,12 +1,14 @@
 #include "harness/render/render_target.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cstring>
 #include <new>
 #include <vector>
 
 #include "harness/core/error.h"
 #include "harness/core/profile.h"
+#include "harness/render/shader_source.h"
 
 namespace gooch::render {
 
@@ -80,13 +82,27 @@ RenderTarget::RenderTarget(const scene::TargetSpec& spec) : spec_(spec) {
   if (spec.samples > 1) {
     multisample_fbo_ = gl::Framebuffer::create();
     glBindFramebuffer(GL_FRAMEBUFFER, multisample_fbo_.id());
-    multisample_color_ = make_renderbuffer(color, spec.samples, spec.width, spec.height,
-                                           "glRenderbufferStorageMultisample(colour)");
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, multisample_color_.id());
+    multisample_color_ = gl::Texture::create();
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, multisample_color_.id());
+    glTexStorage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, spec.samples, color, spec.width, spec.height, GL_TRUE);
+    check_errors("glTexStorage2DMultisample(colour)");
+    glGetTexLevelParameteriv(GL_TEXTURE_2D_MULTISAMPLE, 0, GL_TEXTURE_SAMPLES, &allocated_samples_);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, multisample_color_.id(),
+                           0);
+  } else {
+    glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_.id());
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &allocated_samples_);
   }
-  glBindRenderbuffer(GL_RENDERBUFFER, spec.samples > 1 ? multisample_color_.id() : resolve_color_.id());
-  glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &allocated_samples_);
-  if (spec.depth != scene::DepthFormat::none) {
+  if (spec.depth != scene::DepthFormat::none && spec.samples > 1) {
+    multisample_depth_ = gl::Texture::create();
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, multisample_depth_.id());
+    glTexStorage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, spec.samples, depth_internal(spec.depth), spec.width,
+                              spec.height, GL_TRUE);
+    check_errors("glTexStorage2DMultisample(depth)");
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, multisample_depth_.id(), 0);
+  } else if (spec.depth != scene::DepthFormat::none) {
     depth_ = make_renderbuffer(depth_internal(spec.depth), spec.samples, spec.width, spec.height,
                                "glRenderbufferStorage(depth)");
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
@@ -105,6 +121,51 @@ void RenderTarget::bind_for_drawing() const {
 }
 
 void RenderTarget::resolve() const {
+  if (spec_.samples <= 1) return;
+  if (!resolve_program_) {
+    // Over the samples GL allocated, which may be more than asked (llvmpipe: 4 for 2).
+    const profile::Scope timed(profile::Stage::program_compile);
+    resolve_program_.emplace(ProgramSources{"resolve", compose_shader("harness/render/shaders/resolve.vert"), "",
+                                            compose_shader("harness/render/shaders/resolve.frag",
+                                                           {"SAMPLES " + std::to_string(allocated_samples_)})});
+    resolve_vertices_ = gl::VertexArray::create();
+  }
+  // What the draw changes, put back after it (the passes set what they need,
+  // but not all of this every time).
+  GLint program = 0, vertex_array = 0, texture = 0, active_texture = 0, polygon_mode[2] = {GL_FILL, GL_FILL};
+  glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+  glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertex_array);
+  glGetIntegerv(GL_ACTIVE_TEXTURE, &active_texture);
+  glGetIntegerv(GL_POLYGON_MODE, polygon_mode);
+  const GLenum switches[] = {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST};
+  GLboolean was_enabled[std::size(switches)];
+  for (std::size_t i = 0; i < std::size(switches); ++i) {
+    was_enabled[i] = glIsEnabled(switches[i]);
+    glDisable(switches[i]);
+  }
+  glActiveTexture(GL_TEXTURE0);
+  glGetIntegerv(GL_TEXTURE_BINDING_2D_MULTISAMPLE, &texture);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.id());
+  glViewport(0, 0, spec_.width, spec_.height);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, multisample_color_.id());
+  resolve_program_->use();
+  resolve_program_->set("u_samples", 0);
+  glBindVertexArray(resolve_vertices_.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  // Names deleted while bound (a program deleted in use stays current) are not bound again.
+  glBindVertexArray(glIsVertexArray(GLuint(vertex_array)) ? GLuint(vertex_array) : 0);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, glIsTexture(GLuint(texture)) ? GLuint(texture) : 0);
+  glActiveTexture(GLenum(active_texture));
+  glUseProgram(glIsProgram(GLuint(program)) ? GLuint(program) : 0);
+  glPolygonMode(GL_FRONT_AND_BACK, GLenum(polygon_mode[0]));
+  for (std::size_t i = 0; i < std::size(switches); ++i) {
+    if (was_enabled[i]) glEnable(switches[i]);
+  }
+  check_errors("MSAA resolve (a draw)");
+}
+
+void RenderTarget::resolve_by_blit() const {
   if (spec_.samples <= 1) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, multisample_fbo_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.id());

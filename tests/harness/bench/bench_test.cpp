@@ -243,7 +243,8 @@ suite::CaseSpec floor_case(const std::string& lighting, const std::string& model
 
 // The fair floor draws what the case draws, as GL counts it: the same
 // primitives (GL_PRIMITIVES_GENERATED: the mesh once a surface pass, so two
-// passes for two-light's highlights and one for a one-pass model) and the
+// passes for two-light's highlights and one for a one-pass model, and the
+// resolve's triangle when multisampled) and the
 // same samples passing the depth test (GL_SAMPLES_PASSED), which holds only
 // with the same depth test, culling and pass order. Seen from below (+z),
 // the sphere's rings are drawn far side first, so a floor that drew the back
@@ -269,7 +270,9 @@ TEST_F(GlBench, FairFloorDrawsTheCasesPassesWithItsDepthTestAndCulling) {
           testing::GlWorkQuery floor_query;
           floor();
           const testing::GlWork floor_drawn = floor_query.finish();
-          EXPECT_EQ(drawn.primitives, std::uint64_t(passes) * mesh.triangle_count()) << what;
+          // And at 4 samples the MSAA resolve's one triangle (a draw, render_target.h), in both.
+          const std::uint64_t resolve = samples > 1 ? 1 : 0;
+          EXPECT_EQ(drawn.primitives, std::uint64_t(passes) * mesh.triangle_count() + resolve) << what;
           EXPECT_EQ(floor_drawn.primitives, drawn.primitives) << what;
           EXPECT_GT(drawn.samples, 0u) << what;
           EXPECT_EQ(floor_drawn.samples, drawn.samples) << what;

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "harness/render/surface_pass.h"
 #include "harness/render/uniforms.h"
@@ -21,6 +23,7 @@ using namespace gooch::gl;
 constexpr int kSize = 128;
 
 class GlLinePass : public testing::GlTest, public ::testing::WithParamInterface<int> {};
+class GlLinePassDepthCopy : public testing::GlTest {};
 
 // Pixel (column, row in the top-left-origin readback) of a world point.
 glm::dvec2 to_pixel(const scene::Camera& camera, const glm::dvec3& p) {
@@ -178,6 +181,110 @@ TEST_P(GlLinePass, SilhouetteKeepsItsFullWidthOverTheSurface) {
     EXPECT_LT(value_at(img, centre + dir * (radius + 0.8)), 60) << "outer half at " << k;
     EXPECT_GT(value_at(img, centre + dir * (radius - 4.0)), 180) << "surface at " << k;
   }
+}
+
+// The sphere's silhouettes and a crease through its middle (half hidden)
+// over its surface at 4x MSAA, into `framebuffer` (bound for drawing:
+// RenderTarget's, or one of multisample renderbuffers), then resolved by a
+// blit into `resolved` and read back as GL's rows; and the line pass's copy
+// of the surface depth, as GL's 32-bit integers.
+struct LinesAndDepth {
+  std::vector<std::uint8_t> color;
+  std::vector<GLuint> depth;
+};
+LinesAndDepth lines_over_sphere(GLuint framebuffer, GLuint resolved, const scene::TargetSpec& spec) {
+  const models::Mesh sphere = models::uv_sphere(64, 32);
+  const models::EdgeClassification edges = models::classify_edges(sphere);
+  const scene::Camera camera = front_camera(false, glm::normalize(glm::dvec3(0.3, -0.2, -1.0)));
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, spec.width, spec.height);
+  glClearColor(1, 1, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  GpuMesh gpu(sphere);
+  const Program program = build_surface_program({"lighting/lambert.glsl", false});
+  program.use();
+  lighting::LambertParams p;
+  p.kd = glm::dvec3(0.8);
+  p.ka = 1.0;
+  set_params(program, "lambert", p);
+  SurfaceFrame frame;
+  frame.camera = camera;
+  frame.light_direction = scene::paper_light_direction(camera);
+  draw_surface(program, gpu, frame);
+  models::ViewPoint view;
+  view.eye = camera.eye;
+  view.direction = camera.gaze;
+  models::EdgeSegments lines = models::extract_edges(edges, view);
+  lines.creases.push_back({{-1.5f, 0.1f, 0.2f}, {1.5f, -0.1f, -0.2f}});
+  LineStyle style;
+  style.silhouette_width = 3.0f;
+  style.crease_width = 2.0f;
+  LinePass pass;
+  EXPECT_GT(pass.draw(lines, camera, glm::dmat4(1.0), spec, style), 0);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved);
+  glBlitFramebuffer(0, 0, spec.width, spec.height, 0, 0, spec.width, spec.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  LinesAndDepth out;
+  out.color.resize(std::size_t(spec.width) * std::size_t(spec.height) * 4);
+  glReadPixels(0, 0, spec.width, spec.height, GL_RGBA, GL_UNSIGNED_BYTE, out.color.data());
+  Framebuffer depth_reader = Framebuffer::create();
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, depth_reader.id());
+  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, pass.depth_copy().id(), 0);
+  glReadBuffer(GL_NONE);
+  out.depth.resize(std::size_t(spec.width) * std::size_t(spec.height));
+  glReadPixels(0, 0, spec.width, spec.height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, out.depth.data());
+  check_errors("lines over the sphere");
+  return out;
+}
+
+// The line pass copies RenderTarget's multisample depth texture by a draw of
+// sample 0 (line_pass.h), and any other depth attachment by a blit: the lines
+// drawn against either copy are the same, byte for byte.
+TEST_F(GlLinePassDepthCopy, DrawnCopyGivesTheBlittedCopysLines) {
+  const scene::TargetSpec spec{kSize, kSize, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 4};
+  // The blit's side: multisample renderbuffers, and a single-sample one to resolve into.
+  Framebuffer blit_fbo = Framebuffer::create(), resolved_fbo = Framebuffer::create();
+  Renderbuffer color = Renderbuffer::create(), depth = Renderbuffer::create(), resolved = Renderbuffer::create();
+  glBindRenderbuffer(GL_RENDERBUFFER, color.id());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, kSize, kSize);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth.id());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, kSize, kSize);
+  glBindRenderbuffer(GL_RENDERBUFFER, resolved.id());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, kSize, kSize);
+  glBindFramebuffer(GL_FRAMEBUFFER, blit_fbo.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.id());
+  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
+  glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved.id());
+  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
+  const LinesAndDepth blitted = lines_over_sphere(blit_fbo.id(), resolved_fbo.id(), spec);
+
+  RenderTarget target(spec);
+  target.bind_for_drawing();
+  GLint target_fbo = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fbo);
+  const LinesAndDepth drawn = lines_over_sphere(GLuint(target_fbo), resolved_fbo.id(), spec);
+
+  // The copies hold the same depths, the sphere's (nearer than the clear)
+  // over thousands of pixels, its edge pixels among them.
+  int surface = 0, depth_differ = 0;
+  for (std::size_t i = 0; i < drawn.depth.size(); ++i) {
+    surface += drawn.depth[i] < 0xFFFFFF00u;
+    depth_differ += drawn.depth[i] != blitted.depth[i];
+  }
+  EXPECT_GT(surface, 2000);
+  EXPECT_EQ(depth_differ, 0);
+  // And the lines drawn against them are the same.
+  int dark = 0, differ = 0;
+  for (std::size_t i = 0; i < drawn.color.size(); i += 4) {
+    dark += drawn.color[i] < 100;
+    for (std::size_t c = 0; c < 4; ++c) differ += drawn.color[i + c] != blitted.color[i + c];
+  }
+  EXPECT_GT(dark, 200);
+  EXPECT_EQ(differ, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(GlSamples, GlLinePass, ::testing::Values(1, 4),

@@ -2,6 +2,11 @@
 // limits, and the same scene on EGL and OSMesa.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "harness/core/error.h"
 #include "harness/render/render_target.h"
 #include "harness/render/surface_pass.h"
@@ -96,6 +101,68 @@ TEST_F(GlRenderTarget, MsaaEdgesHaveIntermediateCoverageAndSingleSampleNone) {
   EXPECT_EQ(count_intermediate(one), 0);
   // A disc edge crosses about 2*pi*r pixels; most of them get partial coverage.
   EXPECT_GT(count_intermediate(four), 40);
+}
+
+// A lit sphere over a coloured background, resolved by the target's draw
+// or by Mesa's blit, read back raw (GL's rows, RGBA, the target's type).
+std::vector<float> render_lit_sphere(scene::ColorFormat format, int samples, bool by_blit) {
+  const models::Mesh sphere = models::uv_sphere(48, 24);
+  RenderTarget target({96, 80, format, scene::DepthFormat::d24, samples});
+  GpuMesh mesh(sphere);
+  const Program program = build_surface_program({"lighting/lambert.glsl", false});
+  SurfaceFrame frame;
+  frame.camera = scene::fit_camera(sphere.bounds(), {}, 96.0 / 80.0);
+  frame.light_direction = scene::paper_light_direction(frame.camera);
+  target.bind_for_drawing();
+  glClearColor(0.2f, 0.4f, 0.7f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  program.use();
+  lighting::LambertParams p;
+  p.kd = glm::dvec3(0.9, 0.6, 0.3);
+  p.ka = 0.1;
+  set_params(program, "lambert", p);
+  draw_surface(program, mesh, frame);
+  if (by_blit) {
+    target.resolve_by_blit();
+  } else {
+    target.resolve();
+  }
+  // Both leave the single-sample framebuffer bound for drawing.
+  GLint resolved = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &resolved);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(resolved));
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  std::vector<float> out(std::size_t(96 * 80 * 4));
+  if (format == scene::ColorFormat::rgba8) {
+    std::vector<std::uint8_t> bytes(out.size());
+    glReadPixels(0, 0, 96, 80, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+    for (std::size_t i = 0; i < bytes.size(); ++i) out[i] = float(bytes[i]);  // the byte itself
+  } else {
+    glReadPixels(0, 0, 96, 80, GL_RGBA, GL_FLOAT, out.data());
+  }
+  check_errors("reading the resolved sphere");
+  return out;
+}
+
+// resolve() draws what glBlitFramebuffer would give, byte for byte (its
+// arithmetic is the blit's), at every sample count and an 8-bit and a float
+// format; the edges, where the samples differ, are what is compared.
+TEST_F(GlRenderTarget, ResolveByDrawGivesTheBlitsValues) {
+  for (const auto& [format, samples] :
+       {std::pair{scene::ColorFormat::rgba8, 2}, std::pair{scene::ColorFormat::rgba8, 4},
+        std::pair{scene::ColorFormat::rgba16f, 4}, std::pair{scene::ColorFormat::rgba32f, 4}}) {
+    SCOPED_TRACE(std::string(scene::to_string(format)) + ", " + std::to_string(samples) + " samples");
+    const std::vector<float> drawn = render_lit_sphere(format, samples, false);
+    const std::vector<float> blitted = render_lit_sphere(format, samples, true);
+    const std::vector<float> one = render_lit_sphere(format, 1, false);
+    int edge = 0, differ = 0;
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+      edge += drawn[i] != one[i];
+      differ += drawn[i] != blitted[i];
+    }
+    EXPECT_GT(edge, 100) << "the resolve averaged no differing samples: the comparison would prove nothing";
+    EXPECT_EQ(differ, 0);
+  }
 }
 
 TEST_F(GlRenderTarget, SampleCountAboveMaxIsAClearError) {
