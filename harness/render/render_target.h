@@ -9,7 +9,7 @@
 //
 // Why a draw and not glBlitFramebuffer: Mesa's resolve blit compiles its
 // shader on first use in every process (llvmpipe keeps no disk cache of
-// its blitter's shaders: 25-30 ms of the paper suite's check), while this
+// its blitter's shaders: 26-50 ms of each paper suite check), while this
 // program comes from the shader cache; it does the blit's arithmetic, so
 // the bytes are the same (tested against the blit,
 // tests/harness/render/render_target_test.cpp).
