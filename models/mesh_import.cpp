@@ -161,7 +161,11 @@ std::string ply_body_mismatch(std::string_view bytes, std::string* canonical) {
 
 std::string ply_body_mismatch(std::string_view bytes, std::string* canonical, std::uint64_t* declared_faces) {
   if (declared_faces) *declared_faces = 0;
-  if (bytes.substr(0, 3) != "ply") return "";
+  // assimp 5.2 takes the magic in any case ("Ply", "PLY": each letter either
+  // way), so every such file is checked here; a fuzzed "Ply" header with a
+  // broken property line crashed it (SIGSEGV) past the exact-case test.
+  const auto lower = [](char c) { return char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c); };
+  if (bytes.size() < 3 || lower(bytes[0]) != 'p' || lower(bytes[1]) != 'l' || lower(bytes[2]) != 'y') return "";
   // end_header at the start of a line. Debian's assimp 5.2 reads past the
   // buffer (SIGSEGV) on a binary PLY whose header never ends (found by
   // fuzz_mesh_import): refused here.
@@ -197,7 +201,9 @@ std::string ply_body_mismatch(std::string_view bytes, std::string* canonical, st
              "' is not a PLY header line (ply, format, comment, obj_info, element, property, end_header)";
     };
     if (header_lines == 1) {
-      if (normalized != "ply") return not_header();
+      std::string magic = normalized;
+      for (char& c : magic) c = lower(c);
+      if (magic != "ply") return not_header();
       clean += "ply\n";
       continue;
     }

@@ -254,6 +254,15 @@ TEST_F(MeshImport, PlyHeaderCountsAgainstTheBodyNameTheCounts) {
   EXPECT_EQ(ply_body_mismatch("ply\nformat ascii 1.0\nelemen vertex 3\nend_header\n"),
             "the PLY header's line 3 'elemen vertex 3' is not a PLY header line (ply, format, comment, obj_info, "
             "element, property, end_header)");
+  // The magic in any case is a PLY to assimp, so it is checked alike: a
+  // broken line after "Ply" is refused (assimp crashed on one: fuzzing), and
+  // "PLY" with a good header passes, handed on as "ply".
+  EXPECT_EQ(ply_body_mismatch("Ply\nformat ascii 1.0\npdouble x\nend_header\n"),
+            "the PLY header's line 3 'pdouble x' is not a PLY header line (ply, format, comment, obj_info, "
+            "element, property, end_header)");
+  canonical.clear();
+  EXPECT_EQ(ply_body_mismatch("PLY\nformat ascii 1.0\nelement vertex 0\nend_header\n", &canonical), "");
+  EXPECT_EQ(canonical.substr(0, 4), "ply\n");
   // A header that never ends (assimp read past its buffer on a binary one).
   EXPECT_EQ(ply_body_mismatch("ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + std::string(36, '\0')),
             "the PLY header has no end_header line (a file cut inside its header, or not a PLY)");

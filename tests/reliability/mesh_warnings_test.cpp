@@ -165,6 +165,9 @@ model = { file = "ply_binary_huge_count.ply" }
 [[case]]
 name = "unended"
 model = { file = "ply_header_without_end.ply" }
+[[case]]
+name = "mixed"
+model = { file = "ply_magic_mixed_case.ply" }
 )";
   const fs::path out = work / "render";
   const testing::GoochRun r = testing::run_gooch({"render", (work / "suite").string(), "--out", out.string()});
@@ -177,11 +180,14 @@ model = { file = "ply_header_without_end.ply" }
         "ply_binary_huge_count.ply: the PLY header declares 4000000000 vertex and 1 face elements, which need at least "
         "44.7 GiB",
         // Found by fuzz_mesh_import: assimp itself crashed (SIGSEGV) on it.
-        "ply_header_without_end.ply: the PLY header has no end_header line"}) {
+        "ply_header_without_end.ply: the PLY header has no end_header line",
+        // Found by fuzz_mesh_import: magic "Ply", which assimp takes but the
+        // header check took for no PLY; assimp crashed (SIGSEGV) on it.
+        "ply_magic_mixed_case.ply: the PLY header has no end_header line"}) {
     EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
   }
   EXPECT_EQ(r.out.find("every one of the file's triangles has zero area"), std::string::npos) << r.out;
-  for (const char* name : {"e38", "short", "long", "huge", "unended"}) {
+  for (const char* name : {"e38", "short", "long", "huge", "unended", "mixed"}) {
     EXPECT_FALSE(fs::exists(out / (std::string(name) + ".png"))) << name;  // nothing rendered
   }
 }
