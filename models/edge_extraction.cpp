@@ -33,7 +33,8 @@ EdgeClassification classify_edges(const Mesh& mesh, const EdgeOptions& options) 
   std::vector<std::uint32_t> source;  // the mesh's triangle of each face
   source.reserve(triangles);
   out.faces.reserve(triangles);
-  out.face_normals.reserve(triangles);
+  std::vector<glm::dvec3> normals;  // for the dihedral test only (face_normal's arithmetic)
+  normals.reserve(triangles);
   for (std::size_t t = 0; t < triangles; ++t) {
     const std::array<std::uint32_t, 3> f{welded[mesh.indices[3 * t]], welded[mesh.indices[3 * t + 1]],
                                          welded[mesh.indices[3 * t + 2]]};
@@ -43,7 +44,7 @@ EdgeClassification classify_edges(const Mesh& mesh, const EdgeOptions& options) 
     const double len = glm::length(cross);
     if (!(len > 0.0)) continue;
     out.faces.push_back(f);
-    out.face_normals.push_back(cross / len);
+    normals.push_back(cross / len);
     source.push_back(std::uint32_t(t));
   }
   welded = {};
@@ -84,7 +85,7 @@ EdgeClassification classify_edges(const Mesh& mesh, const EdgeOptions& options) 
       return;
     }
     out.manifold_edges.push_back(i);
-    e.dihedral_crease = glm::dot(out.face_normals[e.faces[0]], out.face_normals[e.faces[1]]) < crease_cos;
+    e.dihedral_crease = glm::dot(normals[e.faces[0]], normals[e.faces[1]]) < crease_cos;
     if (have_normals) {
       e.normals_split = differ(original(h0, a), original(h1, a)) && differ(original(h0, b), original(h1, b));
     }
@@ -107,7 +108,7 @@ EdgeSegments extract_edges(const EdgeClassification& edges, const ViewPoint& vie
   // Facing once per face: front when the eye is on the side the normal points to.
   std::vector<bool> front(edges.faces.size());
   for (std::size_t f = 0; f < edges.faces.size(); ++f) {
-    const glm::dvec3& n = edges.face_normals[f];
+    const glm::dvec3 n = face_normal(edges.positions, edges.faces[f]);
     if (view.orthographic) {
       front[f] = glm::dot(n, -view.direction) > 0.0;
     } else {

@@ -44,7 +44,11 @@ struct Edge {
 struct EdgeClassification {
   std::vector<glm::vec3> positions;                   // welded
   std::vector<std::array<std::uint32_t, 3>> faces;    // over welded vertices, zero-area faces left out
-  std::vector<glm::dvec3> face_normals;               // unit
+  // No face normals are kept: face_normal() derives them from positions and
+  // faces when a view needs them. Stored, they were 24 bytes a face (123 MB
+  // for 5.12M faces) of fresh memory filled on every load from the mesh
+  // cache, and first touches of fresh memory were most of a big mesh's edge
+  // time (README, "Where the time goes").
   std::vector<Edge> edges;                            // ordered by (a, b)
   std::vector<std::uint32_t> boundary_edges;          // indices into edges
   std::vector<std::uint32_t> crease_edges;            // dihedral, split-normal or non-manifold
@@ -54,6 +58,15 @@ struct EdgeClassification {
 };
 
 EdgeClassification classify_edges(const Mesh& mesh, const EdgeOptions& options = {});
+
+// The unit normal of face f, in double precision: the one arithmetic that
+// classification, facing tests and the cache's checks share, so all of them
+// see the same bits.
+inline glm::dvec3 face_normal(const std::vector<glm::vec3>& positions, const std::array<std::uint32_t, 3>& f) {
+  const glm::dvec3 pa(positions[f[0]]), pb(positions[f[1]]), pc(positions[f[2]]);
+  const glm::dvec3 cross = glm::cross(pb - pa, pc - pa);
+  return cross / glm::length(cross);
+}
 
 // Where the eye is, in the mesh's own (object) coordinates.
 struct ViewPoint {

@@ -256,9 +256,10 @@ std::optional<models::Mesh> deserialize_mesh(std::string_view bytes, std::string
 }
 
 // Edges: positions, faces, and per edge (a, b, faces, face count, flags).
-// Face normals and the three index lists are derived on load, by the same
-// arithmetic classify_edges uses (so they are the same bits): storing them
-// would double the file for nothing.
+// The three index lists are derived on load, and face normals per view
+// (models::face_normal), by the arithmetic classify_edges uses (so they are
+// the same bits): storing them would double the file for nothing. Every face
+// is checked to have an area, so that arithmetic never divides by zero.
 std::string serialize_edges(const models::EdgeClassification& e) {
   Writer w(bytes_of(e.positions) + bytes_of(e.faces) + 8 + 20 * e.edges.size() + 8 + e.edges.size() + 16);
   w.put_array(e.positions);
@@ -300,7 +301,6 @@ std::optional<models::EdgeClassification> deserialize_edges(std::string_view byt
       return std::nullopt;
     }
   }
-  e.face_normals.reserve(faces);
   for (const std::array<std::uint32_t, 3>& f : e.faces) {
     if (f[0] >= vertices || f[1] >= vertices || f[2] >= vertices) {
       why = "a face index out of range";
@@ -314,7 +314,6 @@ std::optional<models::EdgeClassification> deserialize_edges(std::string_view byt
       why = "a zero-area face";
       return std::nullopt;
     }
-    e.face_normals.push_back(cross / len);
   }
   e.edges.resize(std::size_t(flag_count));
   std::size_t counted_non_manifold = 0, counted_split = 0;

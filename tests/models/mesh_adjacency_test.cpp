@@ -48,7 +48,6 @@ void expect_same_classification(const EdgeClassification& fast, const EdgeClassi
   EXPECT_TRUE(fast.positions == slow.positions);
   ASSERT_EQ(fast.faces.size(), slow.faces.size());
   EXPECT_TRUE(fast.faces == slow.faces);
-  EXPECT_TRUE(fast.face_normals == slow.face_normals);
   ASSERT_EQ(fast.edges.size(), slow.edges.size());
   const std::map<EdgeKey, Edge> f = edges_by_key(fast), s = edges_by_key(slow);
   ASSERT_EQ(f.size(), fast.edges.size()) << "an edge listed twice";

@@ -191,6 +191,7 @@ inline EdgeClassification classify_edges(const Mesh& mesh, const EdgeOptions& op
     std::uint32_t face;
     std::uint32_t original_a, original_b;  // the mesh's vertices at the edge's a and b ends
   };
+  std::vector<glm::dvec3> normals;  // unit, one a face
   std::unordered_map<std::uint64_t, std::uint32_t> edge_of;
   std::vector<std::array<Occurrence, 2>> occurrences;
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
@@ -203,7 +204,7 @@ inline EdgeClassification classify_edges(const Mesh& mesh, const EdgeOptions& op
     if (!(len > 0.0)) continue;  // zero area: no orientation to compare
     const std::uint32_t face = std::uint32_t(out.faces.size());
     out.faces.push_back(f);
-    out.face_normals.push_back(cross / len);
+    normals.push_back(cross / len);
     for (int k = 0; k < 3; ++k) {
       std::uint32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % 3)];
       std::uint32_t oa = original[std::size_t(k)], ob = original[std::size_t((k + 1) % 3)];
@@ -244,8 +245,8 @@ inline EdgeClassification classify_edges(const Mesh& mesh, const EdgeOptions& op
       continue;
     }
     out.manifold_edges.push_back(i);
-    const glm::dvec3& n0 = out.face_normals[e.faces[0]];
-    const glm::dvec3& n1 = out.face_normals[e.faces[1]];
+    const glm::dvec3& n0 = normals[e.faces[0]];
+    const glm::dvec3& n1 = normals[e.faces[1]];
     e.dihedral_crease = glm::dot(n0, n1) < crease_cos;
     if (have_normals) {
       const Occurrence& o0 = occurrences[i][0];
@@ -265,7 +266,10 @@ inline EdgeSegments extract_edges(const EdgeClassification& edges, const ViewPoi
   // Facing once per face: front when the eye is on the side the normal points to.
   std::vector<bool> front(edges.faces.size());
   for (std::size_t f = 0; f < edges.faces.size(); ++f) {
-    const glm::dvec3& n = edges.face_normals[f];
+    const std::array<std::uint32_t, 3>& ft = edges.faces[f];
+    const glm::dvec3 pa(edges.positions[ft[0]]), pb(edges.positions[ft[1]]), pc(edges.positions[ft[2]]);
+    const glm::dvec3 cross = glm::cross(pb - pa, pc - pa);
+    const glm::dvec3 n = cross / glm::length(cross);
     if (view.orthographic) {
       front[f] = glm::dot(n, -view.direction) > 0.0;
     } else {

@@ -24,9 +24,6 @@ void expect_same_edges(const models::EdgeClassification& a, const models::EdgeCl
   ASSERT_EQ(a.positions.size(), b.positions.size());
   EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof a.positions[0]));
   EXPECT_EQ(a.faces, b.faces);
-  ASSERT_EQ(a.face_normals.size(), b.face_normals.size());
-  EXPECT_EQ(0, std::memcmp(a.face_normals.data(), b.face_normals.data(), a.face_normals.size() * sizeof a.face_normals[0]))
-      << "face normals differ in some bit";
   ASSERT_EQ(a.edges.size(), b.edges.size());
   for (std::size_t i = 0; i < a.edges.size(); ++i) {
     const models::Edge &x = a.edges[i], &y = b.edges[i];
