@@ -1,10 +1,12 @@
 #include "harness/render/line_pass.h"
 
+
 #include <iterator>
 #include <vector>
 
 #include "harness/core/error.h"
 #include "harness/core/profile.h"
+#include "harness/render/fullscreen_draw.h"
 #include "harness/render/shader_source.h"
 
 namespace gooch::render {
@@ -109,52 +111,16 @@ void LinePass::copy_depth_by_draw(GLuint multisample_depth, const scene::TargetS
                                          compose_shader("harness/render/shaders/depth_copy.frag")});
     copy_vertices_ = gl::VertexArray::create();
   }
-  // What the draw changes, put back after it.
-  GLint program = 0, vertex_array = 0, texture = 0, active_texture = 0, depth_func = GL_LESS;
-  GLint polygon_mode[2] = {GL_FILL, GL_FILL};
-  GLboolean depth_mask = GL_TRUE;
-  glGetIntegerv(GL_CURRENT_PROGRAM, &program);
-  glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertex_array);
-  glGetIntegerv(GL_ACTIVE_TEXTURE, &active_texture);
-  glGetIntegerv(GL_DEPTH_FUNC, &depth_func);
-  glGetIntegerv(GL_POLYGON_MODE, polygon_mode);
-  glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
-  const GLenum switches[] = {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST,
-                             GL_POLYGON_OFFSET_FILL};
-  GLboolean was_enabled[std::size(switches)];
-  for (std::size_t i = 0; i < std::size(switches); ++i) {
-    was_enabled[i] = glIsEnabled(switches[i]);
-    glDisable(switches[i]);
-  }
-  glActiveTexture(GL_TEXTURE0);
-  glGetIntegerv(GL_TEXTURE_BINDING_2D_MULTISAMPLE, &texture);
-  // Depth is written only with the test on: GL_ALWAYS keeps every fragment.
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_ALWAYS);
-  glDepthMask(GL_TRUE);
-  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_.id());
-  glViewport(0, 0, target.width, target.height);
-  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, multisample_depth);
-  copy_program_->use();
-  copy_program_->set("u_depth_samples", 0);
-  glBindVertexArray(copy_vertices_.id());
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  // Names deleted while bound (a program deleted in use stays current) are not bound again.
-  glBindVertexArray(glIsVertexArray(GLuint(vertex_array)) ? GLuint(vertex_array) : 0);
-  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, glIsTexture(GLuint(texture)) ? GLuint(texture) : 0);
-  glActiveTexture(GLenum(active_texture));
-  glUseProgram(glIsProgram(GLuint(program)) ? GLuint(program) : 0);
-  glPolygonMode(GL_FRONT_AND_BACK, GLenum(polygon_mode[0]));
-  glDepthMask(depth_mask);
-  glDepthFunc(GLenum(depth_func));
-  for (std::size_t i = 0; i < std::size(switches); ++i) {
-    if (was_enabled[i]) {
-      glEnable(switches[i]);
-    } else {
-      glDisable(switches[i]);
-    }
-  }
+  render::FullscreenDraw d;
+  d.program = &*copy_program_;
+  d.sampler = "u_depth_samples";
+  d.samples = multisample_depth;
+  d.framebuffer = depth_fbo_.id();
+  d.width = target.width;
+  d.height = target.height;
+  d.vertex_array = copy_vertices_.id();
+  d.write_depth = true;
+  draw_fullscreen(d);
 }
 
 int LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& camera, const glm::dmat4& model,

@@ -1,5 +1,6 @@
 #include "harness/render/render_target.h"
 
+
 #include <algorithm>
 #include <iterator>
 #include <cstring>
@@ -8,6 +9,7 @@
 
 #include "harness/core/error.h"
 #include "harness/core/profile.h"
+#include "harness/render/fullscreen_draw.h"
 #include "harness/render/shader_source.h"
 
 namespace gooch::render {
@@ -130,38 +132,15 @@ void RenderTarget::resolve() const {
                                                            {"SAMPLES " + std::to_string(allocated_samples_)})});
     resolve_vertices_ = gl::VertexArray::create();
   }
-  // What the draw changes, put back after it (the passes set what they need,
-  // but not all of this every time).
-  GLint program = 0, vertex_array = 0, texture = 0, active_texture = 0, polygon_mode[2] = {GL_FILL, GL_FILL};
-  glGetIntegerv(GL_CURRENT_PROGRAM, &program);
-  glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertex_array);
-  glGetIntegerv(GL_ACTIVE_TEXTURE, &active_texture);
-  glGetIntegerv(GL_POLYGON_MODE, polygon_mode);
-  const GLenum switches[] = {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST};
-  GLboolean was_enabled[std::size(switches)];
-  for (std::size_t i = 0; i < std::size(switches); ++i) {
-    was_enabled[i] = glIsEnabled(switches[i]);
-    glDisable(switches[i]);
-  }
-  glActiveTexture(GL_TEXTURE0);
-  glGetIntegerv(GL_TEXTURE_BINDING_2D_MULTISAMPLE, &texture);
-  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.id());
-  glViewport(0, 0, spec_.width, spec_.height);
-  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, multisample_color_.id());
-  resolve_program_->use();
-  resolve_program_->set("u_samples", 0);
-  glBindVertexArray(resolve_vertices_.id());
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  // Names deleted while bound (a program deleted in use stays current) are not bound again.
-  glBindVertexArray(glIsVertexArray(GLuint(vertex_array)) ? GLuint(vertex_array) : 0);
-  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, glIsTexture(GLuint(texture)) ? GLuint(texture) : 0);
-  glActiveTexture(GLenum(active_texture));
-  glUseProgram(glIsProgram(GLuint(program)) ? GLuint(program) : 0);
-  glPolygonMode(GL_FRONT_AND_BACK, GLenum(polygon_mode[0]));
-  for (std::size_t i = 0; i < std::size(switches); ++i) {
-    if (was_enabled[i]) glEnable(switches[i]);
-  }
+  FullscreenDraw d;
+  d.program = &*resolve_program_;
+  d.sampler = "u_samples";
+  d.samples = multisample_color_.id();
+  d.framebuffer = resolve_fbo_.id();
+  d.width = spec_.width;
+  d.height = spec_.height;
+  d.vertex_array = resolve_vertices_.id();
+  draw_fullscreen(d);
   check_errors("MSAA resolve (a draw)");
 }
 

@@ -36,6 +36,22 @@ int value_at(const Image8& img, const glm::dvec2& px) {
   return img.at(std::clamp(int(std::floor(px.x)), 0, kSize - 1), std::clamp(int(std::floor(px.y)), 0, kSize - 1), 0);
 }
 
+// The surface under the tests' lines: the mesh lit by Lambert (kd 0.8,
+// ka 1), into whatever framebuffer is bound.
+void draw_lambert(const models::Mesh& mesh, const scene::Camera& camera) {
+  GpuMesh gpu(mesh);
+  const Program program = build_surface_program({"lighting/lambert.glsl", false});
+  program.use();
+  lighting::LambertParams p;
+  p.kd = glm::dvec3(0.8);
+  p.ka = 1.0;
+  set_params(program, "lambert", p);
+  SurfaceFrame frame;
+  frame.camera = camera;
+  frame.light_direction = scene::paper_light_direction(camera);
+  draw_surface(program, gpu, frame);
+}
+
 // A light grey surface (Lambert with ka = 1 keeps it >= kd = 0.8) on white,
 // then the given lines.
 Image8 render(const models::Mesh* mesh, const models::EdgeSegments& lines, const scene::Camera& camera, int samples,
@@ -45,19 +61,7 @@ Image8 render(const models::Mesh* mesh, const models::EdgeSegments& lines, const
   target.bind_for_drawing();
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (mesh) {
-    GpuMesh gpu(*mesh);
-    const Program program = build_surface_program({"lighting/lambert.glsl", false});
-    program.use();
-    lighting::LambertParams p;
-    p.kd = glm::dvec3(0.8);
-    p.ka = 1.0;
-    set_params(program, "lambert", p);
-    SurfaceFrame frame;
-    frame.camera = camera;
-    frame.light_direction = scene::paper_light_direction(camera);
-    draw_surface(program, gpu, frame);
-  }
+  if (mesh) draw_lambert(*mesh, camera);
   LinePass pass;
   pass.draw(lines, camera, glm::dmat4(1.0), spec, style);
   return target.read_8bit();
@@ -200,17 +204,7 @@ LinesAndDepth lines_over_sphere(GLuint framebuffer, GLuint resolved, const scene
   glViewport(0, 0, spec.width, spec.height);
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  GpuMesh gpu(sphere);
-  const Program program = build_surface_program({"lighting/lambert.glsl", false});
-  program.use();
-  lighting::LambertParams p;
-  p.kd = glm::dvec3(0.8);
-  p.ka = 1.0;
-  set_params(program, "lambert", p);
-  SurfaceFrame frame;
-  frame.camera = camera;
-  frame.light_direction = scene::paper_light_direction(camera);
-  draw_surface(program, gpu, frame);
+  draw_lambert(sphere, camera);
   models::ViewPoint view;
   view.eye = camera.eye;
   view.direction = camera.gaze;
