@@ -159,6 +159,20 @@ std::optional<MappedInput> read_cache_file(const fs::path& path, std::string* wh
   }
 }
 
+// A cache file mapped and parsed by `parse` (deserialize_mesh or _edges):
+// nullopt when absent or corrupt, then `why` names the file and what failed.
+template <typename Parse>
+auto load_cache_file(const fs::path& path, std::string* why, Parse parse)
+    -> decltype(parse(std::string_view(), std::declval<std::string&>())) {
+  const profile::Scope timed(profile::Stage::mesh_cache);
+  const std::optional<MappedInput> file = read_cache_file(path, why);
+  if (!file) return std::nullopt;
+  std::string reason;
+  auto parsed = parse(file->bytes(), reason);
+  if (!parsed && why) *why = path.string() + ": " + reason;
+  return parsed;
+}
+
 void store(const fs::path& folder, const fs::path& path, const std::string& bytes) {
   std::error_code ec;
   fs::create_directories(folder, ec);
@@ -351,23 +365,11 @@ std::optional<models::EdgeClassification> deserialize_edges(std::string_view byt
 }
 
 std::optional<models::Mesh> MeshCache::load_mesh(const std::string& key, std::string* why) const {
-  const profile::Scope timed(profile::Stage::mesh_cache);
-  const std::optional<MappedInput> file = read_cache_file(mesh_path(key), why);
-  if (!file) return std::nullopt;
-  std::string reason;
-  std::optional<models::Mesh> m = deserialize_mesh(file->bytes(), reason);
-  if (!m && why) *why = mesh_path(key).string() + ": " + reason;
-  return m;
+  return load_cache_file(mesh_path(key), why, deserialize_mesh);
 }
 
 std::optional<models::EdgeClassification> MeshCache::load_edges(const std::string& key, std::string* why) const {
-  const profile::Scope timed(profile::Stage::mesh_cache);
-  const std::optional<MappedInput> file = read_cache_file(edges_path(key), why);
-  if (!file) return std::nullopt;
-  std::string reason;
-  std::optional<models::EdgeClassification> e = deserialize_edges(file->bytes(), reason);
-  if (!e && why) *why = edges_path(key).string() + ": " + reason;
-  return e;
+  return load_cache_file(edges_path(key), why, deserialize_edges);
 }
 
 void MeshCache::store_mesh(const std::string& key, const models::Mesh& mesh) const {
