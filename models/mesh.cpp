@@ -9,6 +9,7 @@
 #include <span>
 
 #include "harness/core/error.h"
+#include "harness/core/parallel_for.h"
 #include "models/mesh_adjacency.h"
 
 namespace gooch::models {
@@ -133,25 +134,39 @@ bool interpolated_normals_can_vanish(const Mesh& mesh) {
   // within a half-space {x : dot(c, x) >= m} has dot(c, sum) >= m, so its
   // length is at least m; c is the normals' mean direction.
   constexpr double kMargin = 1e-3;
-  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    std::array<glm::dvec3, 3> n;
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t i = mesh.indices[t + std::size_t(k)];
-      if (i >= mesh.normals.size()) return true;
-      const glm::dvec3 v(mesh.normals[i]);
-      const double len = glm::length(v);
-      if (!std::isfinite(len) || len < 1e-12) return true;
-      n[std::size_t(k)] = v / len;
+  const auto any_in = [&](std::size_t first, std::size_t last) {  // triangles [first, last)
+    for (std::size_t t = 3 * first; t < 3 * last; t += 3) {
+      std::array<glm::dvec3, 3> n;
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t i = mesh.indices[t + std::size_t(k)];
+        if (i >= mesh.normals.size()) return true;
+        const glm::dvec3 v(mesh.normals[i]);
+        const double len = glm::length(v);
+        if (!std::isfinite(len) || len < 1e-12) return true;
+        n[std::size_t(k)] = v / len;
+      }
+      const glm::dvec3 sum = n[0] + n[1] + n[2];
+      const double len = glm::length(sum);
+      if (!(len > 1e-12)) return true;
+      const glm::dvec3 c = sum / len;
+      for (const glm::dvec3& v : n) {
+        if (!(glm::dot(c, v) >= kMargin)) return true;
+      }
     }
-    const glm::dvec3 sum = n[0] + n[1] + n[2];
-    const double len = glm::length(sum);
-    if (!(len > 1e-12)) return true;
-    const glm::dvec3 c = sum / len;
-    for (const glm::dvec3& v : n) {
-      if (!(glm::dot(c, v) >= kMargin)) return true;
-    }
-  }
-  return false;
+    return false;
+  };
+  // A 5.12M-triangle mesh took about 100 ms here on one core, on the main
+  // thread before its first draw, while the other core idled: bands on the
+  // hardware's threads (harness/core/parallel_for.h), the same test a
+  // triangle.
+  const std::size_t triangles = mesh.indices.size() / 3;
+  if (triangles > std::size_t(std::numeric_limits<int>::max())) return any_in(0, triangles);  // past every cap
+  const int bands = worker_count(triangles);
+  std::vector<char> found(std::size_t(bands), 0);
+  parallel_bands(int(triangles), bands, [&](int band, int first, int last) {
+    found[std::size_t(band)] = any_in(std::size_t(first), std::size_t(last)) ? 1 : 0;
+  });
+  return std::find(found.begin(), found.end(), 1) != found.end();
 }
 
 void compute_crease_normals(Mesh& mesh, double crease_angle_degrees, float weld_tolerance) {
