@@ -33,9 +33,9 @@ add_test(NAME tests.entries-detects-an-empty-entry
 set_tests_properties(tests.entries-detects-an-empty-entry PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "compare.gl \\(made up: selects nothing\\) runs no test case")
 # A run of a test binary whose filter selects nothing fails on its own
-# (tests/support/test_main.cpp), whoever registered it.
-add_test(NAME tests.empty-run-fails COMMAND compare_tests --gtest_filter=NoSuchSuite.NoSuchCase)
-set_tests_properties(tests.empty-run-fails PROPERTIES LABELS unit WILL_FAIL TRUE)
-add_test(NAME tests.empty-run-says-why COMMAND compare_tests --gtest_filter=NoSuchSuite.NoSuchCase)
-set_tests_properties(tests.empty-run-says-why PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "selects no test case; a run that tests nothing fails")
+# (tests/support/test_main.cpp), whoever registered it: checked by a script
+# that runs the binary, so no CTest entry itself selects nothing.
+add_test(NAME tests.empty-run-fails
+         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:compare_tests>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_empty_run_fails.cmake)
+set_tests_properties(tests.empty-run-fails PROPERTIES LABELS unit)
