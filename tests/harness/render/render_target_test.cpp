@@ -66,24 +66,29 @@ TEST_F(GlRenderTarget, ReadbackHasATopLeftOrigin) {
   EXPECT_EQ(img.at(0, 3, 0), 0);
 }
 
-// Renders a Lambert sphere; used for MSAA and cross-backend checks.
-Image8 render_sphere(int size, int samples) {
+// A Lambert sphere framed to fill `target`, drawn over `background`.
+void draw_lambert_sphere(const RenderTarget& target, const glm::vec4& background, const lighting::LambertParams& p) {
   const models::Mesh sphere = models::uv_sphere(48, 24);
-  RenderTarget target({size, size, scene::ColorFormat::rgba8, scene::DepthFormat::d24, samples});
   GpuMesh mesh(sphere);
   const Program program = build_surface_program({"lighting/lambert.glsl", false});
   SurfaceFrame frame;
-  frame.camera = scene::fit_camera(sphere.bounds(), {}, 1.0);
+  frame.camera = scene::fit_camera(sphere.bounds(), {}, double(target.spec().width) / double(target.spec().height));
   frame.light_direction = scene::paper_light_direction(frame.camera);
   target.bind_for_drawing();
-  glClearColor(1, 1, 1, 1);
+  glClearColor(background.x, background.y, background.z, background.w);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   program.use();
+  set_params(program, "lambert", p);
+  draw_surface(program, mesh, frame);
+}
+
+// Renders a Lambert sphere; used for MSAA and cross-backend checks.
+Image8 render_sphere(int size, int samples) {
+  RenderTarget target({size, size, scene::ColorFormat::rgba8, scene::DepthFormat::d24, samples});
   lighting::LambertParams p;
   p.kd = glm::dvec3(0.0);  // black disc on white: every edge pixel is pure coverage
   p.ka = 0.0;
-  set_params(program, "lambert", p);
-  draw_surface(program, mesh, frame);
+  draw_lambert_sphere(target, glm::vec4(1.0f), p);
   return target.read_8bit();
 }
 
@@ -106,22 +111,11 @@ TEST_F(GlRenderTarget, MsaaEdgesHaveIntermediateCoverageAndSingleSampleNone) {
 // A lit sphere over a coloured background, resolved by the target's draw
 // or by Mesa's blit, read back raw (GL's rows, RGBA, the target's type).
 std::vector<float> render_lit_sphere(scene::ColorFormat format, int samples, bool by_blit) {
-  const models::Mesh sphere = models::uv_sphere(48, 24);
   RenderTarget target({96, 80, format, scene::DepthFormat::d24, samples});
-  GpuMesh mesh(sphere);
-  const Program program = build_surface_program({"lighting/lambert.glsl", false});
-  SurfaceFrame frame;
-  frame.camera = scene::fit_camera(sphere.bounds(), {}, 96.0 / 80.0);
-  frame.light_direction = scene::paper_light_direction(frame.camera);
-  target.bind_for_drawing();
-  glClearColor(0.2f, 0.4f, 0.7f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  program.use();
   lighting::LambertParams p;
   p.kd = glm::dvec3(0.9, 0.6, 0.3);
   p.ka = 0.1;
-  set_params(program, "lambert", p);
-  draw_surface(program, mesh, frame);
+  draw_lambert_sphere(target, glm::vec4(0.2f, 0.4f, 0.7f, 1.0f), p);
   if (by_blit) {
     target.resolve_by_blit();
   } else {
