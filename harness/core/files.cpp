@@ -14,8 +14,8 @@
 #include <chrono>
 #include <climits>
 #include <cstring>
-#include <functional>
 #include <ctime>
+#include <functional>
 #include <mutex>
 #include <set>
 
@@ -344,13 +344,11 @@ void read_input_chunks(const fs::path& path, std::uint64_t max_bytes, std::strin
 
 std::string read_input_file(const fs::path& path, std::uint64_t max_bytes, std::string_view what) {
   std::string bytes;
-  std::uint64_t size = 0;
-  bool first = true;
+  std::uint64_t size = 0;  // set before the first chunk
   read_input_chunks(
       path, max_bytes, what,
       [&](std::string_view c) {
-        if (first) bytes.reserve(std::size_t(size));
-        first = false;
+        if (bytes.empty()) bytes.reserve(std::size_t(size));
         bytes.append(c);
       },
       &size);
