@@ -7,15 +7,12 @@ namespace gooch::render {
 using namespace gooch::gl;
 
 void draw_fullscreen(const FullscreenDraw& d) {
-  GLint program = 0, vertex_array = 0, texture = 0, active_texture = 0, depth_func = GL_LESS;
+  GLint program = 0, vertex_array = 0, texture = 0, active_texture = 0;
   GLint polygon_mode[2] = {GL_FILL, GL_FILL};
-  GLboolean depth_mask = GL_TRUE;
   glGetIntegerv(GL_CURRENT_PROGRAM, &program);
   glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertex_array);
   glGetIntegerv(GL_ACTIVE_TEXTURE, &active_texture);
-  glGetIntegerv(GL_DEPTH_FUNC, &depth_func);
   glGetIntegerv(GL_POLYGON_MODE, polygon_mode);
-  glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
   const GLenum switches[] = {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST,
                              GL_POLYGON_OFFSET_FILL};
   GLboolean was_enabled[std::size(switches)];
@@ -25,12 +22,6 @@ void draw_fullscreen(const FullscreenDraw& d) {
   }
   glActiveTexture(GL_TEXTURE0);
   glGetIntegerv(GL_TEXTURE_BINDING_2D_MULTISAMPLE, &texture);
-  if (d.write_depth) {
-    // Depth is written only with the test on: GL_ALWAYS keeps every fragment.
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);
-    glDepthMask(GL_TRUE);
-  }
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, d.framebuffer);
   glViewport(0, 0, d.width, d.height);
@@ -45,10 +36,6 @@ void draw_fullscreen(const FullscreenDraw& d) {
   glActiveTexture(GLenum(active_texture));
   glUseProgram(glIsProgram(GLuint(program)) ? GLuint(program) : 0);
   glPolygonMode(GL_FRONT_AND_BACK, GLenum(polygon_mode[0]));
-  if (d.write_depth) {
-    glDepthMask(depth_mask);
-    glDepthFunc(GLenum(depth_func));
-  }
   for (std::size_t i = 0; i < std::size(switches); ++i) {
     if (was_enabled[i]) {
       glEnable(switches[i]);

@@ -1,8 +1,8 @@
 #pragma once
 // One triangle over the viewport that reads a multisample texture: the MSAA
-// resolve (render_target.h) and the line pass's depth copy (line_pass.h) as
-// draws. Both use shaders/resolve.vert (the triangle comes from gl_VertexID,
-// so `vertex_array` is an empty one) and leave the GL state as they found it.
+// resolve (render_target.h) as a draw. It uses shaders/resolve.vert (the
+// triangle comes from gl_VertexID, so `vertex_array` is an empty one) and
+// leaves the GL state as it found it.
 
 #include "harness/gl/gl.h"
 #include "harness/render/program.h"
@@ -16,14 +16,12 @@ struct FullscreenDraw {
   GLuint framebuffer = 0;        // drawn into, over (0, 0, width, height)
   int width = 0, height = 0;
   GLuint vertex_array = 0;
-  bool write_depth = false;      // depth test on with GL_ALWAYS and writes on (a depth copy), else off
 };
 
-// Draws it with depth test (unless write_depth), blending, culling, scissor,
-// stencil and polygon offset off and polygons filled, then puts back the
-// program, vertex array, unit 0's multisample texture, the active unit, the
-// polygon mode, those switches and, with write_depth, the depth function and
-// mask. The framebuffer and viewport are the caller's to set again.
+// Draws it with depth test, blending, culling, scissor, stencil and polygon
+// offset off and polygons filled, then puts back the program, vertex array,
+// unit 0's multisample texture, the active unit, the polygon mode and those
+// switches. The framebuffer and viewport are the caller's to set again.
 void draw_fullscreen(const FullscreenDraw& d);
 
 }  // namespace gooch::render

@@ -6,7 +6,6 @@
 
 #include "harness/core/error.h"
 #include "harness/core/profile.h"
-#include "harness/render/fullscreen_draw.h"
 #include "harness/render/shader_source.h"
 
 namespace gooch::render {
@@ -20,14 +19,40 @@ namespace {
 // ARB_sample_shading (Mesa's softpipe), GLSL 3.30 testing the pixel centre,
 // which is the one sample of a single-sampled target; the suite runner does
 // not draw lines into a multisampled target there (lines_need_sample_shading).
-std::string line_stage(const char* path) {
+std::string line_stage(const char* path, bool multisample_depth = false) {
+  std::vector<std::string> defines;
+  if (multisample_depth) defines.emplace_back("GOOCH_DEPTH_MULTISAMPLE");
   if (!lines_have_sample_shading()) {
-    std::string text = compose_shader(path, {"GOOCH_PIXEL_CENTRE_ONLY"});
+    defines.emplace_back("GOOCH_PIXEL_CENTRE_ONLY");
+    std::string text = compose_shader(path, defines);
     const std::string v400 = "#version 400 core", v330 = "#version 330 core";
     if (const std::size_t at = text.find(v400); at != std::string::npos) text.replace(at, v400.size(), v330);
     return text;
   }
-  return compose_shader(path);
+  return compose_shader(path, defines);
+}
+
+ProgramSources line_program(bool multisample_depth) {
+  return {multisample_depth ? "lines (multisample depth)" : "lines",
+          line_stage("harness/render/shaders/lines.vert", multisample_depth),
+          line_stage("harness/render/shaders/lines.geom", multisample_depth),
+          line_stage("harness/render/shaders/lines.frag", multisample_depth)};
+}
+
+// What is attached at `attachment` of the framebuffer bound for reading.
+struct Attachment {
+  GLint type = GL_NONE;  // GL_NONE, GL_TEXTURE or GL_RENDERBUFFER
+  GLint name = 0;
+};
+Attachment read_attachment(GLenum attachment) {
+  Attachment a;
+  glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE,
+                                        &a.type);
+  if (a.type != GL_NONE) {
+    glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
+                                          &a.name);
+  }
+  return a;
 }
 
 }  // namespace
@@ -38,9 +63,7 @@ bool lines_have_sample_shading() {
   return major >= 4;
 }
 
-LinePass::LinePass()
-    : program_({"lines", line_stage("harness/render/shaders/lines.vert"), line_stage("harness/render/shaders/lines.geom"),
-                line_stage("harness/render/shaders/lines.frag")}) {
+LinePass::LinePass() : program_(line_program(false)) {
   vao_ = gl::VertexArray::create();
   vertices_ = gl::Buffer::create();
   glBindVertexArray(vao_.id());
@@ -80,22 +103,9 @@ void LinePass::copy_depth(const scene::TargetSpec& target) {
     depth_height_ = target.height;
     depth_format_ = target.depth;
   }
-  // A multisample depth is resolved to one of each pixel's samples; the 3x3
-  // window in the test absorbs the difference between samples.
-  GLint type = GL_NONE, name = 0;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(bound));  // the surface's framebuffer (the draw binding moved above)
-  glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-                                        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
-  if (type == GL_TEXTURE) {
-    glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
-  }
-  if (type == GL_TEXTURE && target.samples > 1) {  // RenderTarget's multisample depth
-    copy_depth_by_draw(GLuint(name), target);
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(bound));
-    check_errors("line pass: copying the surface depth (a draw)");
-    return;
-  }
+  // A multisample depth is resolved to one of each pixel's samples (Mesa's
+  // blit keeps sample 0); the 3x3 window in the test absorbs the difference
+  // between samples.
   glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(bound));
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, depth_fbo_.id());
   glBlitFramebuffer(0, 0, target.width, target.height, 0, 0, target.width, target.height, GL_DEPTH_BUFFER_BIT,
@@ -104,30 +114,61 @@ void LinePass::copy_depth(const scene::TargetSpec& target) {
   check_errors("line pass: copying the surface depth");
 }
 
-void LinePass::copy_depth_by_draw(GLuint multisample_depth, const scene::TargetSpec& target) {
-  if (!copy_program_) {
-    const profile::Scope timed(profile::Stage::program_compile);
-    copy_program_.emplace(ProgramSources{"depth copy", compose_shader("harness/render/shaders/resolve.vert"), "",
-                                         compose_shader("harness/render/shaders/depth_copy.frag")});
-    copy_vertices_ = gl::VertexArray::create();
+GLuint LinePass::multisample_depth_in_place(GLuint surface_framebuffer) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, surface_framebuffer);
+  const Attachment depth = read_attachment(GL_DEPTH_ATTACHMENT);
+  if (depth.type != GL_TEXTURE) return 0;
+  GLint samples = 0;
+  glGetFramebufferParameteriv(GL_READ_FRAMEBUFFER, GL_SAMPLES, &samples);
+  if (samples <= 1) return 0;
+  const Attachment color = read_attachment(GL_COLOR_ATTACHMENT0);
+  if (color.type == GL_NONE) return 0;
+  if (!color_only_fbo_) color_only_fbo_ = gl::Framebuffer::create();
+  if (color.type != color_only_.type || color.name != color_only_.name) {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, color_only_fbo_.id());
+    if (color.type == GL_TEXTURE) {
+      glFramebufferTexture(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLuint(color.name), 0);
+    } else {
+      glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, GLuint(color.name));
+    }
+    const GLenum status = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, surface_framebuffer);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      throw Error(ExitCode::unsupported,
+                  "glCheckFramebufferStatus(line pass colour without depth): " + gl::framebuffer_status_name(status));
+    }
+    color_only_ = {color.type, color.name};
   }
-  render::FullscreenDraw d;
-  d.program = &*copy_program_;
-  d.sampler = "u_depth_samples";
-  d.samples = multisample_depth;
-  d.framebuffer = depth_fbo_.id();
-  d.width = target.width;
-  d.height = target.height;
-  d.vertex_array = copy_vertices_.id();
-  d.write_depth = true;
-  draw_fullscreen(d);
+  if (!multisample_program_) {
+    const profile::Scope timed(profile::Stage::program_compile);
+    multisample_program_.emplace(line_program(true));
+  }
+  return GLuint(depth.name);
 }
 
 int LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& camera, const glm::dmat4& model,
                     const scene::TargetSpec& target, const LineStyle& style) {
   if (lines.total() == 0) return 0;
   const bool depth_test = target.depth != scene::DepthFormat::none;
-  if (depth_test) copy_depth(target);
+  GLint surface_framebuffer = 0, read_framebuffer = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &surface_framebuffer);
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_framebuffer);
+  // The surface's depth: a multisample depth texture is read in place while
+  // the lines go into a framebuffer with its colour and no depth (so nothing
+  // drawn is also sampled); any other depth attachment is copied first.
+  GLuint in_place = 0;
+  last_depth_source_ = DepthSource::none;
+  if (depth_test) {
+    in_place = multisample_depth_in_place(GLuint(surface_framebuffer));
+    if (in_place) {
+      last_depth_source_ = DepthSource::multisample_in_place;
+    } else {
+      copy_depth(target);
+      last_depth_source_ = DepthSource::copy;
+    }
+  }
+  const Program& program = in_place ? *multisample_program_ : program_;
+  const GLenum depth_binding = in_place ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
 
   // ITI's order: creases, silhouettes over them, boundaries last.
   std::vector<glm::vec3> points;
@@ -146,25 +187,26 @@ int LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& camer
   glDepthMask(GL_FALSE);
   glViewport(0, 0, target.width, target.height);
 
-  program_.use();
-  program_.set("u_model_view_projection", glm::mat4(camera.projection * camera.view * model));
-  program_.set("u_viewport", glm::vec2(float(target.width), float(target.height)));
-  program_.set("u_color", style.color);
-  program_.set("u_depth_test", depth_test);
-  program_.set("u_orthographic", camera.orthographic);
-  program_.set("u_near", float(camera.near_plane));
-  program_.set("u_far", float(camera.far_plane));
-  program_.set("u_bias", float(style.depth_bias * (camera.far_plane - camera.near_plane)));
-  program_.set("u_depth", 0);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, in_place ? color_only_fbo_.id() : GLuint(surface_framebuffer));
+  program.use();
+  program.set("u_model_view_projection", glm::mat4(camera.projection * camera.view * model));
+  program.set("u_viewport", glm::vec2(float(target.width), float(target.height)));
+  program.set("u_color", style.color);
+  program.set("u_depth_test", depth_test);
+  program.set("u_orthographic", camera.orthographic);
+  program.set("u_near", float(camera.near_plane));
+  program.set("u_far", float(camera.far_plane));
+  program.set("u_bias", float(style.depth_bias * (camera.far_plane - camera.near_plane)));
+  program.set("u_depth", 0);
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, depth_test ? depth_texture_.id() : 0);
+  glBindTexture(depth_binding, in_place ? in_place : depth_test ? depth_texture_.id() : 0);
 
   glBindVertexArray(vao_.id());
   GLint first = 0;
   int draws = 0;
   const auto draw_class = [&](std::size_t count, float width) {
     if (count > 0 && width > 0.0f) {
-      program_.set("u_half_width", 0.5f * width);
+      program.set("u_half_width", 0.5f * width);
       glDrawArrays(GL_LINES, first, GLsizei(2 * count));
       ++draws;
     }
@@ -174,7 +216,9 @@ int LinePass::draw(const models::EdgeSegments& lines, const scene::Camera& camer
   draw_class(lines.silhouettes.size(), style.silhouette_width);
   draw_class(lines.boundaries.size(), style.boundary_width);
   glBindVertexArray(0);
-  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindTexture(depth_binding, 0);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(surface_framebuffer));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read_framebuffer));
 
   glDepthMask(depth_mask);
   if (depth_was_enabled) glEnable(GL_DEPTH_TEST);

@@ -17,9 +17,14 @@
 // point and a 4x target gets the same antialiased coverage as the ground
 // truth's 4-sample supersampling, not a per-pixel all-or-nothing.
 //
-// Visibility: lines are not depth-tested by GL. The surface depth is copied
-// from the bound framebuffer (a blit, since the target's depth is a
-// renderbuffer) and each covered sample tests the point of the segment
+// Visibility: lines are not depth-tested by GL. Each covered sample tests
+// the surface depth of the bound framebuffer: a multisample depth texture
+// (RenderTarget's) is read in place at each pixel's sample 0, the lines then
+// drawn into a framebuffer that has the surface's colour and no depth
+// attachment, so that nothing sampled is also attached; any other depth
+// attachment (a renderbuffer, a single-sample target) is first copied to a
+// texture by a blit, which keeps sample 0 too. Each covered sample tests the
+// point of the segment
 // nearest to it: visible when its linear view depth minus `depth_bias`
 // (a fraction of the camera's far - near range) is no farther than the
 // farthest surface depth in the 3x3 pixels around that point's pixel. Testing
@@ -56,8 +61,9 @@ bool lines_have_sample_shading();
 
 class LinePass {
  public:
-  // Its program, vertex array, buffer, and the depth copy's texture and
-  // framebuffer are owned from their creation. Move-only.
+  // Its programs, vertex array, buffer, the depth copy's texture and
+  // framebuffer and the colour-only framebuffer are owned from their
+  // creation. Move-only.
   LinePass();
 
   // Draws into the framebuffer bound for drawing (the render target after the
@@ -68,19 +74,32 @@ class LinePass {
   // none when there is nothing to draw.
   int draw(const models::EdgeSegments& lines, const scene::Camera& camera, const glm::dmat4& model, const scene::TargetSpec& target,
             const LineStyle& style);
-  // The copy of the surface depth that the last draw tested against (a
-  // single-sample depth texture; none before the first draw with a depth).
+  // Where the last draw read the surface depth it tested against.
+  enum class DepthSource {
+    none,                  // no depth test (or nothing drawn)
+    multisample_in_place,  // the bound framebuffer's multisample depth texture, sample 0
+    copy,                  // depth_copy(), blitted from the bound framebuffer
+  };
+  DepthSource last_depth_source() const { return last_depth_source_; }
+  // The copy of the surface depth that the last draw with DepthSource::copy
+  // tested against (a single-sample depth texture).
   const gl::Texture& depth_copy() const { return depth_texture_; }
 
  private:
   void copy_depth(const scene::TargetSpec& target);
-  // A multisample depth texture copied by a draw of sample 0 (Mesa compiles
-  // its depth blit's shader anew in every process; this program is in the
-  // shader cache); other depth attachments are blitted.
-  void copy_depth_by_draw(GLuint multisample_depth, const scene::TargetSpec& target);
-  Program program_;
-  std::optional<Program> copy_program_;  // made on the first copy by a draw
-  gl::VertexArray copy_vertices_;         // empty: the copy's triangle comes from gl_VertexID
+  // The multisample depth texture of `surface_framebuffer` to read in place,
+  // with color_only_fbo_ set up to draw into its colour, or 0 when its depth
+  // is not a multisample texture (then it is copied). Reading in place costs
+  // no pass: the copy by a full-screen draw was about 2.5 ms of llvmpipe's
+  // CPU time a case at 384x384, 4x (more than the lines themselves).
+  GLuint multisample_depth_in_place(GLuint surface_framebuffer);
+  Program program_;                            // lines against the copy (sampler2D)
+  std::optional<Program> multisample_program_;  // lines against the multisample depth (sampler2DMS), made on first use
+  gl::Framebuffer color_only_fbo_;
+  struct {
+    GLint type = GL_NONE, name = 0;
+  } color_only_;  // what color_only_fbo_ has attached
+  DepthSource last_depth_source_ = DepthSource::none;
   gl::VertexArray vao_;
   gl::Buffer vertices_;
   gl::Texture depth_texture_;

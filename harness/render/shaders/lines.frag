@@ -9,7 +9,11 @@ flat in float g_end_depth;
 uniform float u_half_width;   // pixels
 uniform vec3 u_color;
 uniform bool u_depth_test;
+#ifdef GOOCH_DEPTH_MULTISAMPLE
+uniform sampler2DMS u_depth;  // the surface's multisample window depth, read at sample 0
+#else
 uniform sampler2D u_depth;    // the surface's window depth, one texel a pixel
+#endif
 uniform bool u_orthographic;
 uniform float u_near;
 uniform float u_far;
@@ -40,7 +44,11 @@ void main() {
   if (distance(p, nearest) > u_half_width) discard;
   if (u_depth_test) {
     float line_depth = linear_depth(mix(g_start_depth, g_end_depth, s));
+#ifdef GOOCH_DEPTH_MULTISAMPLE
+    ivec2 size = textureSize(u_depth);
+#else
     ivec2 size = textureSize(u_depth, 0);
+#endif
     ivec2 centre = ivec2(floor(nearest));
     float farthest = 0.0;
     for (int y = -1; y <= 1; ++y) {

@@ -190,10 +190,12 @@ TEST_P(GlLinePass, SilhouetteKeepsItsFullWidthOverTheSurface) {
 // The sphere's silhouettes and a crease through its middle (half hidden)
 // over its surface at 4x MSAA, into `framebuffer` (bound for drawing:
 // RenderTarget's, or one of multisample renderbuffers), then resolved by a
-// blit into `resolved` and read back as GL's rows; and the line pass's copy
-// of the surface depth, as GL's 32-bit integers.
+// blit into `resolved` and read back as GL's rows; where the line pass read
+// the surface depth, and its copy of it (when it made one) as GL's 32-bit
+// integers.
 struct LinesAndDepth {
   std::vector<std::uint8_t> color;
+  LinePass::DepthSource source = LinePass::DepthSource::none;
   std::vector<GLuint> depth;
 };
 LinesAndDepth lines_over_sphere(GLuint framebuffer, GLuint resolved, const scene::TargetSpec& spec) {
@@ -215,6 +217,10 @@ LinesAndDepth lines_over_sphere(GLuint framebuffer, GLuint resolved, const scene
   style.crease_width = 2.0f;
   LinePass pass;
   EXPECT_GT(pass.draw(lines, camera, glm::dmat4(1.0), spec, style), 0);
+  // The surface's framebuffer is bound again (in place, the lines went into another).
+  GLint bound = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+  EXPECT_EQ(GLuint(bound), framebuffer);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved);
   glBlitFramebuffer(0, 0, spec.width, spec.height, 0, 0, spec.width, spec.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -223,20 +229,24 @@ LinesAndDepth lines_over_sphere(GLuint framebuffer, GLuint resolved, const scene
   LinesAndDepth out;
   out.color.resize(std::size_t(spec.width) * std::size_t(spec.height) * 4);
   glReadPixels(0, 0, spec.width, spec.height, GL_RGBA, GL_UNSIGNED_BYTE, out.color.data());
-  Framebuffer depth_reader = Framebuffer::create();
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, depth_reader.id());
-  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, pass.depth_copy().id(), 0);
-  glReadBuffer(GL_NONE);
-  out.depth.resize(std::size_t(spec.width) * std::size_t(spec.height));
-  glReadPixels(0, 0, spec.width, spec.height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, out.depth.data());
+  out.source = pass.last_depth_source();
+  if (out.source == LinePass::DepthSource::copy) {
+    Framebuffer depth_reader = Framebuffer::create();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, depth_reader.id());
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, pass.depth_copy().id(), 0);
+    glReadBuffer(GL_NONE);
+    out.depth.resize(std::size_t(spec.width) * std::size_t(spec.height));
+    glReadPixels(0, 0, spec.width, spec.height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, out.depth.data());
+  }
   check_errors("lines over the sphere");
   return out;
 }
 
-// The line pass copies RenderTarget's multisample depth texture by a draw of
-// sample 0 (line_pass.h), and any other depth attachment by a blit: the lines
-// drawn against either copy are the same, byte for byte.
-TEST_F(GlLinePassDepthCopy, DrawnCopyGivesTheBlittedCopysLines) {
+// The line pass reads RenderTarget's multisample depth texture in place at
+// sample 0 (line_pass.h), and copies any other depth attachment by a blit
+// (which keeps sample 0 too): the lines drawn against either are the same,
+// byte for byte.
+TEST_F(GlLinePassDepthCopy, InPlaceDepthGivesTheBlittedCopysLines) {
   const scene::TargetSpec spec{kSize, kSize, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 4};
   // The blit's side: multisample renderbuffers, and a single-sample one to resolve into.
   Framebuffer blit_fbo = Framebuffer::create(), resolved_fbo = Framebuffer::create();
@@ -261,17 +271,15 @@ TEST_F(GlLinePassDepthCopy, DrawnCopyGivesTheBlittedCopysLines) {
   GLint target_fbo = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fbo);
   const LinesAndDepth drawn = lines_over_sphere(GLuint(target_fbo), resolved_fbo.id(), spec);
+  EXPECT_EQ(blitted.source, LinePass::DepthSource::copy);
+  EXPECT_EQ(drawn.source, LinePass::DepthSource::multisample_in_place);
 
-  // The copies hold the same depths, the sphere's (nearer than the clear)
-  // over thousands of pixels, its edge pixels among them.
-  int surface = 0, depth_differ = 0;
-  for (std::size_t i = 0; i < drawn.depth.size(); ++i) {
-    surface += drawn.depth[i] < 0xFFFFFF00u;
-    depth_differ += drawn.depth[i] != blitted.depth[i];
-  }
+  // The copy holds the sphere's depths (nearer than the clear) over
+  // thousands of pixels: the depth test had a surface to hide lines behind.
+  int surface = 0;
+  for (const GLuint d : blitted.depth) surface += d < 0xFFFFFF00u;
   EXPECT_GT(surface, 2000);
-  EXPECT_EQ(depth_differ, 0);
-  // And the lines drawn against them are the same.
+  // And the lines drawn against the copy and in place are the same.
   int dark = 0, differ = 0;
   for (std::size_t i = 0; i < drawn.color.size(); i += 4) {
     dark += drawn.color[i] < 100;
