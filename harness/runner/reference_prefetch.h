@@ -11,6 +11,16 @@
 // `budget_bytes` of bytes and pixels not yet taken (at least one reference),
 // so a suite of large images costs a few of them in memory, not all.
 //
+// The default budget is small, a few 384x384 references ahead: enough to
+// keep decoding off the critical path (it runs while the context is made,
+// then a case or two ahead), and no more, because on the virtual machines
+// this project runs on the first touch of fresh memory is what costs
+// (process_memory.h). With 64 MiB ahead, `gooch check references/paper`
+// held 280 MB resident against 150 MB with 8 MiB, and after a few seconds
+// idle (the host had taken the freed pages back) took 0.52-0.58 s with
+// 0.32-0.43 s of it in the kernel, against 0.39-0.47 s with 0.03-0.11 s;
+// back to back, 21 interleaved rounds: 425 ms median against 468.
+//
 // Only PNG references are decoded ahead: another format needs OpenImageIO's
 // module, which is loaded (dlopen) on first use and would contend with the
 // GL driver's loading for the dynamic loader's lock; complete() decodes those
@@ -54,7 +64,7 @@ void complete(StoredReference& reference, const suite::CaseSpec& spec);
 
 class ReferencePrefetch {
  public:
-  static constexpr std::size_t kDefaultBudgetBytes = std::size_t(64) << 20;
+  static constexpr std::size_t kDefaultBudgetBytes = std::size_t(8) << 20;
 
   // Starts reading the references of `cases` (in this order; they must
   // outlive the prefetch).
