@@ -50,7 +50,7 @@ enum class Stage : std::uint8_t {
   silhouettes,          // per view: facing of each face, the lines of the view
   upload,               // mesh and line buffers to GL
   draw,                 // surface passes (vertex work, binning and rasterisation)
-  lines,                // edge-line pass: depth copy and capsules; back-face silhouettes
+  lines,                // edge-line pass (a depth copy where it needs one, the capsules); back-face silhouettes
   resolve,              // MSAA resolve
   readback,             // glReadPixels and row flip
   reference_decode,     // reading and decoding reference images
