@@ -39,8 +39,10 @@ gooch_add_fuzzer(fuzz_mesh_import mesh_import_fuzzer.cpp gooch_models)
 gooch_add_fuzzer(fuzz_image_read image_read_fuzzer.cpp gooch_image_io)
 
 # Smoke runs: 15 s each on the seed corpus, with a fixed seed so that CI
-# repeats the same mutations (a faster machine only goes further along them) (read-only: new inputs go to a
-# scratch folder in the build tree). Fork mode with -ignore_ooms and
+# repeats the same mutations (a faster machine only goes further along them)
+# (read-only: new inputs go to a scratch folder in the build tree, emptied
+# at the start of each run, and what a crash leaves to artifacts/<target>,
+# kept: smoke_run.sh). Fork mode with -ignore_ooms and
 # -ignore_timeouts: OpenEXR allocates whatever size a corrupt attribute
 # declares (measured: a 1.9 GB string) and assimp can spin on a malformed
 # file; those are the decoders' resource limits, not memory errors, so they
@@ -60,10 +62,12 @@ foreach(run suite_parser:suite:1 mesh_import:mesh_obj,mesh_ply,mesh_stl:0 image_
     list(APPEND dirs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${c})
   endforeach()
   set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch/${target})
-  file(MAKE_DIRECTORY ${scratch})
-  add_test(NAME fuzz.${target} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_run.sh $<TARGET_FILE:fuzz_${target}> ${scratch} ${dirs} -max_total_time=15 -rss_limit_mb=2048 -seed=1
-           -timeout=20 -fork=1 -ignore_ooms=1 -ignore_timeouts=1)
+  set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts/${target})
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${target})  # fork mode's fuzz-N.log files
+  file(MAKE_DIRECTORY ${work})
+  add_test(NAME fuzz.${target} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_run.sh $<TARGET_FILE:fuzz_${target}> ${scratch} ${artifacts} ${dirs}
+           -max_total_time=15 -rss_limit_mb=2048 -seed=1 -timeout=20 -fork=1 -ignore_ooms=1 -ignore_timeouts=1)
   # Fork mode does not pass -detect_leaks to its children; the environment does.
-  set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz WORKING_DIRECTORY ${scratch} TIMEOUT 120
+  set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz WORKING_DIRECTORY ${work} TIMEOUT 120
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=${leaks}")
 endforeach()

@@ -4,8 +4,19 @@
 # libFuzzer counts in its "oom/timeout/crash: a/b/c" status lines. Running
 # out of the memory or time limit inside a third-party decoder is logged
 # and tolerated (see fuzz/CMakeLists.txt).
+#
+#   smoke_run.sh FUZZER SCRATCH ARTIFACTS SEED_CORPUS... [libFuzzer flags]
+#
+# SCRATCH, the corpus the run adds to, is emptied first, so that every run
+# starts from the seed corpus alone, as CI's fresh clone does (a corpus grown
+# by earlier local runs took other mutations); what a crash leaves
+# (crash-*, oom-*, timeout-*) goes to ARTIFACTS, which is kept.
+fuzzer=$1 scratch=$2 artifacts=$3
+shift 3
+rm -rf "$scratch"
+mkdir -p "$scratch" "$artifacts" || exit 1
 log=$(mktemp)
-"$@" >"$log" 2>&1
+"$fuzzer" "$scratch" "$@" -artifact_prefix="$artifacts/" >"$log" 2>&1
 status=$?
 cat "$log"
 crashes=$(grep -o 'oom/timeout/crash: [0-9]*/[0-9]*/[0-9]*' "$log" | tail -1 | cut -d/ -f5)
@@ -19,7 +30,8 @@ if grep -E 'ERROR: (AddressSanitizer|UndefinedBehaviorSanitizer)|runtime error:|
      grep -qvE "$asan_oom" ||
    [ "${crashes:-0}" -gt 0 ]; then
   rm -f "$log"
-  echo "fuzz smoke: crash found (exit $status)"
+  echo "fuzz smoke: crash found (exit $status); inputs in $artifacts:"
+  ls -t "$artifacts" | head -5
   exit 1
 fi
 if grep -qE "$asan_oom" "$log"; then
