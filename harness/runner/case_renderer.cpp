@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <future>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 #include "harness/core/error.h"
+#include "harness/core/parallel_for.h"
 #include "harness/core/printf_text.h"
 #include "harness/core/profile.h"
 #include "harness/render/lighting_binding.h"
@@ -95,7 +98,8 @@ RenderPlan plan_case(const suite::CaseSpec& spec, bool normals_can_vanish) {
   return p;
 }
 
-models::Mesh load_case_mesh(const suite::ModelSpec& model, const MeshCache* cache, std::string* cache_key) {
+models::Mesh load_case_mesh(const suite::ModelSpec& model, const MeshCache* cache, std::string* cache_key,
+                            std::optional<bool>* normals_can_vanish) {
   if (cache_key) cache_key->clear();
   if (!model.file.empty()) {
     models::ImportOptions options;
@@ -108,9 +112,10 @@ models::Mesh load_case_mesh(const suite::ModelSpec& model, const MeshCache* cach
       }
       if (!key.empty()) {
         std::string why;
-        if (std::optional<models::Mesh> m = cache->load_mesh(key, &why)) {
+        if (std::optional<CachedMesh> m = cache->load_mesh(key, &why)) {
           if (cache_key) *cache_key = key;
-          return std::move(*m);
+          if (normals_can_vanish) *normals_can_vanish = m->normals_can_vanish;
+          return std::move(m->mesh);
         }
         if (!why.empty()) std::fprintf(stderr, "warning: mesh cache: %s; rebuilt\n", why.c_str());
       }
@@ -120,8 +125,13 @@ models::Mesh load_case_mesh(const suite::ModelSpec& model, const MeshCache* cach
       return models::import_mesh(model.file, options);
     }();
     if (!key.empty()) {
-      cache->store_mesh(key, mesh);
+      const bool can_vanish = [&] {
+        const profile::Scope timed(profile::Stage::mesh_checks);
+        return models::interpolated_normals_can_vanish(mesh);
+      }();
+      cache->store_mesh(key, mesh, can_vanish);
       if (cache_key) *cache_key = key;
+      if (normals_can_vanish) *normals_can_vanish = can_vanish;
     }
     return mesh;
   }
@@ -153,11 +163,29 @@ CaseView case_view(const suite::CaseSpec& spec, const models::Mesh& mesh) {
     world.min = glm::min(world.min, p);
     world.max = glm::max(world.max, p);
   }
-  // Frame the farthest vertex from the box centre: tighter than the box's own sphere.
+  // Frame the farthest vertex from the box centre: tighter than the box's own
+  // sphere. In bands on the hardware's threads (each vertex's distance is
+  // computed as on one, and the largest is the largest in any order): on one
+  // thread a 2.6M-vertex mesh took about 12 ms of the main thread a case.
   const glm::dvec3 centre(world.center());
+  const auto farthest = [&](std::size_t first, std::size_t last) {
+    double r = 0.0;
+    for (std::size_t i = first; i < last; ++i) {
+      r = std::max(r, glm::length(glm::dvec3(v.model * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0)) - centre));
+    }
+    return r;
+  };
+  const std::size_t vertices = mesh.positions.size();
   double radius = 0.0;
-  for (const glm::vec3& p : mesh.positions) {
-    radius = std::max(radius, glm::length(glm::dvec3(v.model * glm::dvec4(glm::dvec3(p), 1.0)) - centre));
+  if (vertices > std::size_t(std::numeric_limits<int>::max())) {
+    radius = farthest(0, vertices);  // past every cap
+  } else {
+    const int bands = worker_count(vertices);
+    std::vector<double> band_radius(std::size_t(bands), 0.0);
+    parallel_bands(int(vertices), bands, [&](int band, int first, int last) {
+      band_radius[std::size_t(band)] = farthest(std::size_t(first), std::size_t(last));
+    });
+    radius = *std::max_element(band_radius.begin(), band_radius.end());
   }
   v.camera = scene::fit_camera(world, spec.camera, double(spec.width) / double(spec.height), radius);
   v.center = centre;
@@ -191,11 +219,12 @@ gl::Context& GlCaseRenderer::gl_context() {
 
 namespace {
 
-// A model's entry's mesh-derived fields, once.
+// A model's entry's mesh-derived fields, once (whether its normals can
+// vanish only where the mesh cache did not say).
 template <typename Entry>
-void measure_mesh(Entry& e) {
+void measure_mesh(Entry& e, std::optional<bool> normals_can_vanish = std::nullopt) {
   const profile::Scope timed(profile::Stage::mesh_checks);
-  e.normals_can_vanish = models::interpolated_normals_can_vanish(e.mesh);
+  e.normals_can_vanish = normals_can_vanish ? *normals_can_vanish : models::interpolated_normals_can_vanish(e.mesh);
   e.bounds = e.mesh.bounds();
 }
 
@@ -207,8 +236,9 @@ GlCaseRenderer::ModelEntry& GlCaseRenderer::model_entry(const suite::ModelSpec& 
   auto it = models_.find(key);
   if (it == models_.end()) {
     ModelEntry e;
-    e.mesh = load_case_mesh(model, mesh_cache_ ? &*mesh_cache_ : nullptr, &e.cache_key);
-    measure_mesh(e);
+    std::optional<bool> normals_can_vanish;
+    e.mesh = load_case_mesh(model, mesh_cache_ ? &*mesh_cache_ : nullptr, &e.cache_key, &normals_can_vanish);
+    measure_mesh(e, normals_can_vanish);
     ++counts_.meshes_loaded;
     it = models_.emplace(key, std::move(e)).first;
   }

@@ -74,9 +74,12 @@ CaseView case_view(const suite::CaseSpec& spec, const models::Mesh& mesh);
 // Loads or generates the case's mesh (procedural or file). With `cache`, an
 // imported mesh is read from it when it holds this file's bytes under these
 // options, and stored in it after an import; `cache_key` (when given)
-// receives the key ("" for procedural meshes).
+// receives the key ("" for procedural meshes). Through the cache,
+// `normals_can_vanish` (when given) receives
+// models::interpolated_normals_can_vanish of the mesh, kept with it (computed
+// once, before the store); it is left alone otherwise.
 models::Mesh load_case_mesh(const suite::ModelSpec& model, const MeshCache* cache = nullptr,
-                            std::string* cache_key = nullptr);
+                            std::string* cache_key = nullptr, std::optional<bool>* normals_can_vanish = nullptr);
 
 // The edge classification of a mesh, through `cache` where `mesh_key` is set.
 models::EdgeClassification case_edges(const models::Mesh& mesh, const models::EdgeOptions& options,

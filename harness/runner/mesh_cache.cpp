@@ -215,11 +215,11 @@ std::string MeshCache::edges_key(const std::string& mesh_key, const models::Edge
   return h.hex();
 }
 
-std::string serialize_mesh(const models::Mesh& m) {
+std::string serialize_mesh(const models::Mesh& m, bool normals_can_vanish) {
   std::size_t warnings = 0;
   for (const std::string& s : m.warnings) warnings += 8 + s.size();
   Writer w(8 + m.name.size() + bytes_of(m.positions) + bytes_of(m.normals) + bytes_of(m.indices) +
-           sizeof m.source_transform + 8 + warnings + 1);
+           sizeof m.source_transform + 8 + warnings + 2);
   w.put_string(m.name);
   w.put_array(m.positions);
   w.put_array(m.normals);
@@ -228,14 +228,16 @@ std::string serialize_mesh(const models::Mesh& m) {
   w.put(std::uint64_t(m.warnings.size()));
   for (const std::string& s : m.warnings) w.put_string(s);
   w.put(std::uint8_t(m.closed_outward ? 1 : 0));
+  w.put(std::uint8_t(normals_can_vanish ? 1 : 0));
   return w.finish(kKindMesh);
 }
 
-std::optional<models::Mesh> deserialize_mesh(std::string_view bytes, std::string& why) {
+std::optional<CachedMesh> deserialize_mesh(std::string_view bytes, std::string& why) {
   std::size_t begin = 0, end = 0;
   if (!open_payload(bytes, kKindMesh, begin, end, why)) return std::nullopt;
   Reader r(bytes, begin, end);
-  models::Mesh m;
+  CachedMesh cached;
+  models::Mesh& m = cached.mesh;
   std::uint64_t warnings = 0;
   if (!r.get_string(m.name) || !r.get_array(m.positions) || !r.get_array(m.normals) || !r.get_array(m.indices) ||
       !r.get(m.source_transform) || !r.get(warnings) || warnings > end - begin) {
@@ -255,6 +257,12 @@ std::optional<models::Mesh> deserialize_mesh(std::string_view bytes, std::string
     return std::nullopt;
   }
   m.closed_outward = closed_outward == 1;
+  std::uint8_t normals_can_vanish = 0;
+  if (!r.get(normals_can_vanish) || normals_can_vanish > 1) {
+    why = "no valid normals_can_vanish flag";
+    return std::nullopt;
+  }
+  cached.normals_can_vanish = normals_can_vanish == 1;
   if (!r.done()) {
     why = "bytes after its last field";
     return std::nullopt;
@@ -266,7 +274,7 @@ std::optional<models::Mesh> deserialize_mesh(std::string_view bytes, std::string
     why = std::string("invalid mesh: ") + e.what();
     return std::nullopt;
   }
-  return m;
+  return cached;
 }
 
 // Edges: positions, faces, and per edge (a, b, faces, face count, flags).
@@ -364,7 +372,7 @@ std::optional<models::EdgeClassification> deserialize_edges(std::string_view byt
   return e;
 }
 
-std::optional<models::Mesh> MeshCache::load_mesh(const std::string& key, std::string* why) const {
+std::optional<CachedMesh> MeshCache::load_mesh(const std::string& key, std::string* why) const {
   return load_cache_file(mesh_path(key), why, deserialize_mesh);
 }
 
@@ -372,9 +380,9 @@ std::optional<models::EdgeClassification> MeshCache::load_edges(const std::strin
   return load_cache_file(edges_path(key), why, deserialize_edges);
 }
 
-void MeshCache::store_mesh(const std::string& key, const models::Mesh& mesh) const {
+void MeshCache::store_mesh(const std::string& key, const models::Mesh& mesh, bool normals_can_vanish) const {
   const profile::Scope timed(profile::Stage::mesh_cache);
-  store(folder_, mesh_path(key), serialize_mesh(mesh));
+  store(folder_, mesh_path(key), serialize_mesh(mesh, normals_can_vanish));
 }
 
 void MeshCache::store_edges(const std::string& key, const models::EdgeClassification& edges) const {

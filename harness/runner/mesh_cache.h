@@ -10,6 +10,11 @@
 // (files.h, map_input_file), and the key streams the mesh file through the
 // hash.
 //
+// With the mesh, whether its interpolated normals can vanish
+// (models::interpolated_normals_can_vanish, which decides the renderer's
+// face-normal fallback): about 45 ms of the main thread for a 5M-triangle
+// mesh, every load, before it was kept here.
+//
 // Keys: XXH3 of the mesh file's bytes, the import options, and for edges
 // the edge options, with kMeshCacheFormat (bump it whenever import_mesh,
 // weld_vertices, compute_crease_normals or classify_edges changes what they
@@ -32,7 +37,13 @@
 
 namespace gooch::runner {
 
-inline constexpr std::uint32_t kMeshCacheFormat = 2;  // 2: Mesh::closed_outward
+inline constexpr std::uint32_t kMeshCacheFormat = 3;  // 2: Mesh::closed_outward; 3: normals_can_vanish
+
+// A mesh as the cache keeps it.
+struct CachedMesh {
+  models::Mesh mesh;
+  bool normals_can_vanish = true;  // models::interpolated_normals_can_vanish(mesh)
+};
 
 class MeshCache {
  public:
@@ -48,10 +59,10 @@ class MeshCache {
   std::filesystem::path edges_path(const std::string& key) const { return folder_ / ("edges-" + key + ".bin"); }
 
   // nullopt: absent, or corrupt (then `why` says what failed).
-  std::optional<models::Mesh> load_mesh(const std::string& key, std::string* why = nullptr) const;
+  std::optional<CachedMesh> load_mesh(const std::string& key, std::string* why = nullptr) const;
   std::optional<models::EdgeClassification> load_edges(const std::string& key, std::string* why = nullptr) const;
   // Throws gooch::Error(ExitCode::output) when the file cannot be written.
-  void store_mesh(const std::string& key, const models::Mesh& mesh) const;
+  void store_mesh(const std::string& key, const models::Mesh& mesh, bool normals_can_vanish) const;
   void store_edges(const std::string& key, const models::EdgeClassification& edges) const;
 
  private:
@@ -59,10 +70,10 @@ class MeshCache {
 };
 
 // The bytes of a cache file and back (the tests corrupt them).
-std::string serialize_mesh(const models::Mesh& mesh);
+std::string serialize_mesh(const models::Mesh& mesh, bool normals_can_vanish);
 std::string serialize_edges(const models::EdgeClassification& edges);
 // nullopt and `why` for anything that fails a check.
-std::optional<models::Mesh> deserialize_mesh(std::string_view bytes, std::string& why);
+std::optional<CachedMesh> deserialize_mesh(std::string_view bytes, std::string& why);
 std::optional<models::EdgeClassification> deserialize_edges(std::string_view bytes, std::string& why);
 
 }  // namespace gooch::runner

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include "harness/runner/case_renderer.h"
 #include "models/procedural.h"
@@ -79,21 +80,24 @@ TEST(MeshCache, MeshesComeBackWhole) {
   mesh.warnings = {"first warning", "second"};
   mesh.source_transform[3][0] = 2.5;
   std::string why;
-  const std::optional<models::Mesh> back = deserialize_mesh(serialize_mesh(mesh), why);
+  const std::optional<CachedMesh> back = deserialize_mesh(serialize_mesh(mesh, true), why);
   ASSERT_TRUE(back) << why;
-  expect_same_mesh(mesh, *back);
-  // Both values of the closed-and-outward flag (the teapot is open).
+  expect_same_mesh(mesh, back->mesh);
+  EXPECT_TRUE(back->normals_can_vanish);
+  // Both values of the closed-and-outward flag (the teapot is open) and of
+  // the normals flag.
   const models::Mesh closed = models::make_procedural("part");
   ASSERT_TRUE(closed.closed_outward);
-  const std::optional<models::Mesh> closed_back = deserialize_mesh(serialize_mesh(closed), why);
+  const std::optional<CachedMesh> closed_back = deserialize_mesh(serialize_mesh(closed, false), why);
   ASSERT_TRUE(closed_back) << why;
-  expect_same_mesh(closed, *closed_back);
+  expect_same_mesh(closed, closed_back->mesh);
+  EXPECT_FALSE(closed_back->normals_can_vanish);
 }
 
 TEST(MeshCache, EveryCorruptionIsDetected) {
   const models::Mesh mesh = models::make_procedural("part");
   const std::string good_edges = serialize_edges(models::classify_edges(mesh));
-  const std::string good_mesh = serialize_mesh(mesh);
+  const std::string good_mesh = serialize_mesh(mesh, false);
   const auto edges_why = [](std::string bytes) {
     std::string why;
     EXPECT_FALSE(deserialize_edges(bytes, why));
@@ -137,6 +141,16 @@ TEST(MeshCache, EveryCorruptionIsDetected) {
   std::memcpy(bad_index.data() + at + 8, &huge, 4);  // the first index
   reseal(bad_index);
   EXPECT_NE(mesh_why(bad_index).find("invalid mesh"), std::string::npos);
+  // The two flags closing the payload (before the 8-byte checksum): any value
+  // but 0 or 1 is refused.
+  for (const auto& [from_end, expected] : {std::pair<std::size_t, const char*>{8 + 2, "no valid closed_outward flag"},
+                                          std::pair<std::size_t, const char*>{8 + 1, "no valid normals_can_vanish flag"}}) {
+    std::string bad_flag = good_mesh;
+    ASSERT_EQ(bad_flag[bad_flag.size() - from_end], char(from_end == 8 + 2 ? 1 : 0));  // the part: closed, normals hold
+    bad_flag[bad_flag.size() - from_end] = 2;
+    reseal(bad_flag);
+    EXPECT_NE(mesh_why(bad_flag).find(expected), std::string::npos) << expected;
+  }
   // Every single-byte truncation of a small file fails cleanly.
   const std::string small = serialize_edges(models::classify_edges(models::make_procedural("cube")));
   for (std::size_t n = 0; n < small.size(); n += 7) {
@@ -174,8 +188,17 @@ TEST_F(MeshCacheFiles, AHitGivesWhatTheImportGaveAndACorruptFileIsRebuilt) {
   ASSERT_FALSE(key.empty());
   ASSERT_TRUE(fs::exists(cache.mesh_path(key)));
   expect_same_mesh(imported, first);
-  const models::Mesh second = load_case_mesh(model, &cache, &key);  // a hit
+  std::optional<bool> normals_can_vanish;
+  const models::Mesh second = load_case_mesh(model, &cache, &key, &normals_can_vanish);  // a hit
   expect_same_mesh(imported, second);
+  // The cube's creased normals cannot vanish, and the hit says so without the test.
+  ASSERT_TRUE(normals_can_vanish.has_value());
+  EXPECT_EQ(*normals_can_vanish, models::interpolated_normals_can_vanish(imported));
+  EXPECT_FALSE(*normals_can_vanish);
+  // Without a cache nothing is said (the renderer computes it).
+  std::optional<bool> unsaid;
+  (void)load_case_mesh(model, nullptr, nullptr, &unsaid);
+  EXPECT_FALSE(unsaid.has_value());
 
   const models::EdgeClassification computed = models::classify_edges(imported);
   expect_same_edges(computed, case_edges(imported, {}, &cache, key));  // miss
