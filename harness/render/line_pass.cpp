@@ -118,8 +118,10 @@ GLuint LinePass::multisample_depth_in_place(GLuint surface_framebuffer) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, surface_framebuffer);
   const Attachment depth = read_attachment(GL_DEPTH_ATTACHMENT);
   if (depth.type != GL_TEXTURE) return 0;
+  // GL_SAMPLES of the draw framebuffer, which is the surface's here (GL 3.3
+  // has no glGetFramebufferParameteriv).
   GLint samples = 0;
-  glGetFramebufferParameteriv(GL_READ_FRAMEBUFFER, GL_SAMPLES, &samples);
+  glGetIntegerv(GL_SAMPLES, &samples);
   if (samples <= 1) return 0;
   const Attachment color = read_attachment(GL_COLOR_ATTACHMENT0);
   if (color.type == GL_NONE) return 0;
