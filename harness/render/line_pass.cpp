@@ -126,20 +126,20 @@ GLuint LinePass::multisample_depth_in_place(GLuint surface_framebuffer) {
   const Attachment color = read_attachment(GL_COLOR_ATTACHMENT0);
   if (color.type == GL_NONE) return 0;
   if (!color_only_fbo_) color_only_fbo_ = gl::Framebuffer::create();
-  if (color.type != color_only_.type || color.name != color_only_.name) {
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, color_only_fbo_.id());
-    if (color.type == GL_TEXTURE) {
-      glFramebufferTexture(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLuint(color.name), 0);
-    } else {
-      glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, GLuint(color.name));
-    }
-    const GLenum status = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, surface_framebuffer);
-    if (status != GL_FRAMEBUFFER_COMPLETE) {
-      throw Error(ExitCode::unsupported,
-                  "glCheckFramebufferStatus(line pass colour without depth): " + gl::framebuffer_status_name(status));
-    }
-    color_only_ = {color.type, color.name};
+  // Attached at every draw, not when the name changes: a target deleted and
+  // made again may get the same names (GL reuses them), and an attachment
+  // kept would then still hold the deleted texture.
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, color_only_fbo_.id());
+  if (color.type == GL_TEXTURE) {
+    glFramebufferTexture(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLuint(color.name), 0);
+  } else {
+    glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, GLuint(color.name));
+  }
+  const GLenum status = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, surface_framebuffer);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw Error(ExitCode::unsupported,
+                "glCheckFramebufferStatus(line pass colour without depth): " + gl::framebuffer_status_name(status));
   }
   if (!multisample_program_) {
     const profile::Scope timed(profile::Stage::program_compile);

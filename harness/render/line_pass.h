@@ -95,10 +95,7 @@ class LinePass {
   GLuint multisample_depth_in_place(GLuint surface_framebuffer);
   Program program_;                            // lines against the copy (sampler2D)
   std::optional<Program> multisample_program_;  // lines against the multisample depth (sampler2DMS), made on first use
-  gl::Framebuffer color_only_fbo_;
-  struct {
-    GLint type = GL_NONE, name = 0;
-  } color_only_;  // what color_only_fbo_ has attached
+  gl::Framebuffer color_only_fbo_;  // the surface's colour attached again at every draw
   DepthSource last_depth_source_ = DepthSource::none;
   gl::VertexArray vao_;
   gl::Buffer vertices_;

@@ -289,6 +289,35 @@ TEST_F(GlLinePassDepthCopy, InPlaceDepthGivesTheBlittedCopysLines) {
   EXPECT_EQ(differ, 0);
 }
 
+// One line pass over targets made one after another, each deleted before
+// the next (the case renderer makes a new target when a case's size or
+// format changes, and GL may give the new one's textures the old names):
+// every target gets its lines, none go to a deleted texture.
+TEST_F(GlLinePassDepthCopy, EveryNewTargetGetsItsLines) {
+  const scene::Camera camera = front_camera(true);
+  models::EdgeSegments lines;
+  lines.creases.push_back({{-0.6f, 0.13f, 0.0f}, {0.6f, 0.13f, 0.0f}});
+  LineStyle style;
+  style.crease_width = 3.0f;
+  LinePass pass;
+  for (int size : {kSize, kSize / 2, kSize, kSize}) {
+    SCOPED_TRACE(size);
+    const scene::TargetSpec spec{size, size, scene::ColorFormat::rgba8, scene::DepthFormat::d24, 4};
+    RenderTarget target(spec);
+    target.bind_for_drawing();
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    EXPECT_GT(pass.draw(lines, camera, glm::dmat4(1.0), spec, style), 0);
+    EXPECT_EQ(pass.last_depth_source(), LinePass::DepthSource::multisample_in_place);
+    const Image8 img = target.read_8bit();
+    int dark = 0;
+    for (int y = 0; y < size; ++y) dark += img.at(size / 2, y, 0) < 128;
+    // About the width (3 px) dark across the middle column.
+    EXPECT_GE(dark, 2);
+    EXPECT_LE(dark, 4);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(GlSamples, GlLinePass, ::testing::Values(1, 4),
                          [](const ::testing::TestParamInfo<int>& i) { return std::string("x").append(std::to_string(i.param)); });
 
