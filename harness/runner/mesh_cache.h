@@ -24,7 +24,11 @@
 // A cache file is never trusted: it holds a magic, the format, its kind,
 // the payload's size and the payload's XXH3; every count is checked against
 // the bytes that are there and every index against what it indexes. A file
-// that fails any check is reported (stderr), ignored and rebuilt.
+// that fails any check is reported (stderr), ignored and rebuilt. The two
+// derived flags (closed_outward, normals_can_vanish) are taken as stored
+// once they are 0 or 1: checking them is the work the cache saves, and they
+// change what is drawn (culling, the face-normal fallback), never what
+// memory is read.
 
 #include <filesystem>
 #include <optional>
