@@ -32,10 +32,7 @@ add_test(NAME tests.entries-detects-an-empty-entry
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_entries.cmake)
 set_tests_properties(tests.entries-detects-an-empty-entry PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "compare.gl \\(made up: selects nothing\\) runs no test case")
-# A run of a test binary whose filter selects nothing fails on its own
-# (tests/support/test_main.cpp), whoever registered it: checked by a script
-# that runs the binary, so no CTest entry itself selects nothing.
-add_test(NAME tests.empty-run-fails
-         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:compare_tests>
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_empty_run_fails.cmake)
-set_tests_properties(tests.empty-run-fails PROPERTIES LABELS unit)
+# The test support itself: the shared main's rule that a run selecting no
+# test case fails (tests/support/empty_run.h), tested as a function, so that
+# no CTest entry has to run a binary with a filter that selects nothing.
+gooch_add_test_binary(support NO_GL NO_OIIO SOURCES support/empty_run_test.cpp)
