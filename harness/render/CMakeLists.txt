@@ -5,7 +5,6 @@ add_library(gooch_render STATIC
   shader_source.cpp
   program.cpp
   render_target.cpp
-  fullscreen_draw.cpp
   gpu_mesh.cpp
   surface_pass.cpp
   line_pass.cpp

@@ -1,15 +1,13 @@
 #include "harness/render/render_target.h"
 
-
 #include <algorithm>
-#include <iterator>
 #include <cstring>
+#include <iterator>
 #include <new>
 #include <vector>
 
 #include "harness/core/error.h"
 #include "harness/core/profile.h"
-#include "harness/render/fullscreen_draw.h"
 #include "harness/render/shader_source.h"
 
 namespace gooch::render {
@@ -46,6 +44,53 @@ gl::Renderbuffer make_renderbuffer(GLenum internal, int samples, int w, int h, c
   }
   check_errors(what);
   return rb;
+}
+
+// One triangle over the viewport of `framebuffer` (shaders/resolve.vert: the
+// triangle comes from gl_VertexID, so `vertex_array` is an empty one),
+// `program` reading `samples` (a multisample texture) through unit 0 as
+// u_samples, with depth test, blending, culling, scissor, stencil and polygon
+// offset off and polygons filled; then the program, vertex array, unit 0's
+// multisample texture, the active unit, the polygon mode and those switches
+// are put back. The framebuffer and viewport are the caller's to set again.
+void draw_resolve(const Program& program, GLuint samples, GLuint framebuffer, int width, int height,
+                  GLuint vertex_array) {
+  GLint bound_program = 0, bound_vertex_array = 0, texture = 0, active_texture = 0;
+  GLint polygon_mode[2] = {GL_FILL, GL_FILL};
+  glGetIntegerv(GL_CURRENT_PROGRAM, &bound_program);
+  glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &bound_vertex_array);
+  glGetIntegerv(GL_ACTIVE_TEXTURE, &active_texture);
+  glGetIntegerv(GL_POLYGON_MODE, polygon_mode);
+  const GLenum switches[] = {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST,
+                             GL_POLYGON_OFFSET_FILL};
+  GLboolean was_enabled[std::size(switches)];
+  for (std::size_t i = 0; i < std::size(switches); ++i) {
+    was_enabled[i] = glIsEnabled(switches[i]);
+    glDisable(switches[i]);
+  }
+  glActiveTexture(GL_TEXTURE0);
+  glGetIntegerv(GL_TEXTURE_BINDING_2D_MULTISAMPLE, &texture);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, width, height);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, samples);
+  program.use();
+  program.set("u_samples", 0);
+  glBindVertexArray(vertex_array);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  // Names deleted while bound (a program deleted in use stays current) are not bound again.
+  glBindVertexArray(glIsVertexArray(GLuint(bound_vertex_array)) ? GLuint(bound_vertex_array) : 0);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, glIsTexture(GLuint(texture)) ? GLuint(texture) : 0);
+  glActiveTexture(GLenum(active_texture));
+  glUseProgram(glIsProgram(GLuint(bound_program)) ? GLuint(bound_program) : 0);
+  glPolygonMode(GL_FRONT_AND_BACK, GLenum(polygon_mode[0]));
+  for (std::size_t i = 0; i < std::size(switches); ++i) {
+    if (was_enabled[i]) {
+      glEnable(switches[i]);
+    } else {
+      glDisable(switches[i]);
+    }
+  }
 }
 
 }  // namespace
@@ -132,15 +177,8 @@ void RenderTarget::resolve() const {
                                                            {"SAMPLES " + std::to_string(allocated_samples_)})});
     resolve_vertices_ = gl::VertexArray::create();
   }
-  FullscreenDraw d;
-  d.program = &*resolve_program_;
-  d.sampler = "u_samples";
-  d.samples = multisample_color_.id();
-  d.framebuffer = resolve_fbo_.id();
-  d.width = spec_.width;
-  d.height = spec_.height;
-  d.vertex_array = resolve_vertices_.id();
-  draw_fullscreen(d);
+  draw_resolve(*resolve_program_, multisample_color_.id(), resolve_fbo_.id(), spec_.width, spec_.height,
+               resolve_vertices_.id());
   check_errors("MSAA resolve (a draw)");
 }
 

@@ -60,7 +60,7 @@ class RenderTarget {
   gl::Framebuffer resolve_fbo_, multisample_fbo_;  // multisample_fbo_ only with samples > 1
   gl::Renderbuffer resolve_color_, depth_;  // depth_: at one sample
   // GL_TEXTURE_2D_MULTISAMPLE, samples > 1 only: textures, so that the
-  // resolve and the line pass's depth copy can fetch their samples.
+  // resolve and the line pass (render/line_pass.h) can fetch their samples.
   gl::Texture multisample_color_, multisample_depth_;
   // The resolve's program and its empty vertex array, made on first resolve.
   mutable std::optional<Program> resolve_program_;
