@@ -159,12 +159,8 @@ bool interpolated_normals_can_vanish(const Mesh& mesh) {
   // thread before its first draw, while the other core idled: bands on the
   // hardware's threads (harness/core/parallel_for.h), the same test a
   // triangle.
-  const std::size_t triangles = mesh.indices.size() / 3;
-  if (triangles > std::size_t(std::numeric_limits<int>::max())) return any_in(0, triangles);  // past every cap
-  const int bands = worker_count(triangles);
-  std::vector<char> found(std::size_t(bands), 0);
-  parallel_bands(int(triangles), bands, [&](int band, int first, int last) {
-    found[std::size_t(band)] = any_in(std::size_t(first), std::size_t(last)) ? 1 : 0;
+  const std::vector<char> found = band_results(mesh.indices.size() / 3, [&](std::size_t first, std::size_t last) {
+    return char(any_in(first, last) ? 1 : 0);
   });
   return std::find(found.begin(), found.end(), 1) != found.end();
 }

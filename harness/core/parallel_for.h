@@ -16,8 +16,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -95,6 +97,22 @@ void parallel_bands(int count, int bands, Fn&& fn) {
     fn(b, begin, end);
   };
   detail::run_on_threads(bands, worker, error);
+}
+
+// fn(begin, end) over contiguous bands of [0, count) on worker_count(count)
+// threads, its results in band order (the caller reduces them: any, max,
+// ...). A count past int's range is one band, on the calling thread.
+template <typename Fn>
+auto band_results(std::size_t count, Fn&& fn) -> std::vector<decltype(fn(std::size_t(), std::size_t()))> {
+  using Result = decltype(fn(std::size_t(), std::size_t()));
+  static_assert(!std::is_same_v<Result, bool>, "return char, not bool: std::vector<bool> packs bits");
+  if (count > std::size_t(std::numeric_limits<int>::max())) return {fn(std::size_t(0), count)};
+  const int bands = worker_count(count);
+  std::vector<Result> results(static_cast<std::size_t>(bands));
+  parallel_bands(int(count), bands, [&](int band, int first, int last) {
+    results[std::size_t(band)] = fn(std::size_t(first), std::size_t(last));
+  });
+  return results;
 }
 
 // Calls fn(state, i) for every i in [0, count) on `threads` threads, which

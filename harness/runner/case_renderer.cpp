@@ -175,18 +175,8 @@ CaseView case_view(const suite::CaseSpec& spec, const models::Mesh& mesh) {
     }
     return r;
   };
-  const std::size_t vertices = mesh.positions.size();
-  double radius = 0.0;
-  if (vertices > std::size_t(std::numeric_limits<int>::max())) {
-    radius = farthest(0, vertices);  // past every cap
-  } else {
-    const int bands = worker_count(vertices);
-    std::vector<double> band_radius(std::size_t(bands), 0.0);
-    parallel_bands(int(vertices), bands, [&](int band, int first, int last) {
-      band_radius[std::size_t(band)] = farthest(std::size_t(first), std::size_t(last));
-    });
-    radius = *std::max_element(band_radius.begin(), band_radius.end());
-  }
+  const std::vector<double> band_radius = band_results(mesh.positions.size(), farthest);
+  const double radius = *std::max_element(band_radius.begin(), band_radius.end());
   v.camera = scene::fit_camera(world, spec.camera, double(spec.width) / double(spec.height), radius);
   v.center = centre;
   v.radius = radius;

@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace gooch {
@@ -58,6 +60,34 @@ TEST(ParallelBands, AThrowingBandIsRethrownAfterTheOthersFinish) {
                  if (band == 0) throw std::logic_error("band 0");
                }),
                std::logic_error);
+}
+
+TEST(BandResults, OneResultABandInOrderCoveringEveryIndex) {
+  // Below 2^16 items one band on the calling thread; above, the hardware's
+  // threads (at most 8): either way the bands are contiguous, in order, and
+  // cover [0, count) once.
+  for (const std::size_t count : {std::size_t(0), std::size_t(1000), std::size_t(1) << 18}) {
+    SCOPED_TRACE(count);
+    const std::vector<std::pair<std::size_t, std::size_t>> bands =
+        band_results(count, [](std::size_t first, std::size_t last) { return std::pair(first, last); });
+    ASSERT_EQ(bands.size(), std::size_t(worker_count(count)));
+    std::size_t next = 0;
+    for (const auto& [first, last] : bands) {
+      EXPECT_EQ(first, next);
+      EXPECT_LE(first, last);
+      next = last;
+    }
+    EXPECT_EQ(next, count);
+  }
+  // A reduction over the results: the largest value of a ramp is its last.
+  std::vector<double> ramp(std::size_t(1) << 17);
+  for (std::size_t i = 0; i < ramp.size(); ++i) ramp[i] = double(i);
+  const std::vector<double> largest = band_results(ramp.size(), [&](std::size_t first, std::size_t last) {
+    double m = 0.0;
+    for (std::size_t i = first; i < last; ++i) m = std::max(m, ramp[i]);
+    return m;
+  });
+  EXPECT_EQ(*std::max_element(largest.begin(), largest.end()), double(ramp.size() - 1));
 }
 
 TEST(ParallelFor, EveryIndexOnceWithOneStatePerThread) {
