@@ -70,11 +70,7 @@ const render::GpuMesh& FloorRenderer::upload(const suite::ModelSpec& model, cons
 render::RenderTarget& FloorRenderer::target(const suite::CaseSpec& spec) {
   // The target the case renders into, as its render plan allocates it.
   const scene::TargetSpec want = runner::plan_case(spec).target;
-  const auto same = [&](const scene::TargetSpec& a) {
-    return a.width == want.width && a.height == want.height && a.color == want.color && a.depth == want.depth &&
-           a.samples == want.samples;
-  };
-  if (!target_ || !same(target_->spec())) {
+  if (!target_ || target_->spec() != want) {
     target_.reset();
     target_ = std::make_unique<render::RenderTarget>(want);
   }

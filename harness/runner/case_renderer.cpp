@@ -345,11 +345,7 @@ std::vector<std::string> GlCaseRenderer::case_warnings(const suite::CaseSpec& sp
 }
 
 render::RenderTarget& GlCaseRenderer::target(const scene::TargetSpec& spec) {
-  const auto same = [](const scene::TargetSpec& a, const scene::TargetSpec& b) {
-    return a.width == b.width && a.height == b.height && a.color == b.color && a.depth == b.depth &&
-           a.samples == b.samples;
-  };
-  if (!target_ || !same(target_->spec(), spec)) {
+  if (!target_ || target_->spec() != spec) {
     target_.reset();
     target_ = std::make_unique<render::RenderTarget>(spec);
     ++counts_.targets_made;
