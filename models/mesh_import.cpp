@@ -7,6 +7,7 @@
 #include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <cstdio>
 #include <charconv>
 #include <cstring>
 #include <map>
@@ -424,7 +425,36 @@ Mesh import_with_assimp(const std::string& name, const std::string& extension,
   return mesh;
 }
 
+// Every triangle's three corners carry one normal, bit for bit: normals
+// written once per face (an OBJ's `f a//n b//n c//n`, a PLY converted from
+// an STL), which carry no smoothing (NormalsPolicy). Smooth per-vertex
+// normals are bit-identical across a whole triangle only where the surface
+// is planar, where generated normals agree with them.
+bool per_face_normals(const Mesh& mesh) {
+  for (std::size_t c = 0; c + 2 < mesh.indices.size(); c += 3) {
+    const glm::vec3& n = mesh.normals[mesh.indices[c]];
+    if (!(mesh.normals[mesh.indices[c + 1]] == n && mesh.normals[mesh.indices[c + 2]] == n)) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+std::string describe(NormalsSource source, double crease_angle_degrees) {
+  char angle[32];
+  std::snprintf(angle, sizeof angle, "%g", crease_angle_degrees);
+  const std::string generated = std::string("generated (split at dihedral angles above ") + angle + " degrees): ";
+  switch (source) {
+    case NormalsSource::file: return "the file's, per vertex";
+    case NormalsSource::file_asked: return "the file's, one per face (normals = \"file\"): every edge shades flat";
+    case NormalsSource::none_in_file: return generated + "the file has none";
+    case NormalsSource::stl_facets: return generated + "an STL stores one normal per facet, which carries no smoothing";
+    case NormalsSource::per_face:
+      return generated + "the file's normals are one per face (every triangle's corners share one), no smoothing";
+    case NormalsSource::asked: return generated + "asked for (normals = \"generate\")";
+  }
+  return "";
+}
 
 Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options, ImportReport* report) {
   const std::string name = file.string();
@@ -477,13 +507,24 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
     }
     mesh = import_with_assimp(name, extension, bytes, options, all_have_normals, r.source_meshes);
   }
+  r.triangles_read = mesh.triangle_count();
+  r.vertices_read = mesh.positions.size();
   validate_mesh(mesh);
 
   r.degenerate_triangles_dropped = drop_degenerate_triangles(mesh);
   if (mesh.indices.empty()) {
     throw Error(ExitCode::input, name + ": every one of the file's triangles has zero area");
   }
-  const bool generate = options.regenerate_normals || !all_have_normals;
+  std::string lower_extension = extension;
+  for (char& c : lower_extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const bool stl_file = lower_extension == ".stl";
+  if (options.normals == NormalsPolicy::generate) r.normals = NormalsSource::asked;
+  else if (!all_have_normals) r.normals = NormalsSource::none_in_file;
+  else if (options.normals == NormalsPolicy::file) r.normals = per_face_normals(mesh) ? NormalsSource::file_asked : NormalsSource::file;
+  else if (stl_file) r.normals = NormalsSource::stl_facets;
+  else if (per_face_normals(mesh)) r.normals = NormalsSource::per_face;
+  else r.normals = NormalsSource::file;
+  const bool generate = r.normals != NormalsSource::file && r.normals != NormalsSource::file_asked;
   // Winding and topology, before normals are made from the winding.
   r.sanity = check_mesh_sanity(mesh);
   if (generate) r.sanity.corners = r.sanity.normals_against_winding = 0;  // the file's normals are not used

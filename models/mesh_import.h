@@ -3,8 +3,9 @@
 // assimp reads works too, but those four are the ones tested). The file's
 // meshes are flattened into one, node transforms applied, then validated,
 // cleaned (zero-area triangles dropped, duplicates welded), given
-// crease-aware normals if the file has none, and normalised to a unit
-// bounding box with the original placement kept in Mesh::source_transform.
+// crease-aware normals where the file carries no smoothing information (see
+// NormalsPolicy), and normalised to a unit bounding box with the original
+// placement kept in Mesh::source_transform.
 
 #include <cstdint>
 #include <filesystem>
@@ -16,13 +17,49 @@
 
 namespace gooch::models {
 
+// Which normals shade the mesh, and so which vertices are split (a split
+// normal along an edge is drawn as a crease: models/edge_extraction.h).
+//
+// A file's normals are authored smoothing only where they are per vertex: a
+// normal shared by the faces around a point says the surface is smooth
+// there, two normals at one point say it is creased. Normals stored once per
+// face say nothing of the kind, since every edge splits them: an STL holds
+// exactly one normal per facet (every STL, whatever its facet normals say),
+// and an OBJ with one `vn` per face or a PLY written from such a file gives
+// every triangle's three corners the same normal. Taken as authored, every
+// edge of such a mesh was a crease (a finely tessellated STL rendered black
+// with edges on) and every face shaded flat. So `automatic` generates
+// crease-aware normals (compute_crease_normals at crease_angle_degrees, over
+// positions welded first) for an STL, for a file without normals, and for a
+// file whose every triangle has three bit-identical corner normals, and
+// keeps the file's per-vertex normals otherwise: one mesh gives the same
+// normals, vertices and creases in every format.
+enum class NormalsPolicy {
+  automatic,  // the file's normals where they are per vertex; generated otherwise
+  file,       // the file's normals whenever it has them (an STL's facets shade flat)
+  generate,   // always generated from the geometry
+};
+
+// Why the mesh has the normals it has (ImportReport::normals).
+enum class NormalsSource {
+  file,           // the file's per-vertex normals
+  file_asked,     // the file's normals, per face, kept because NormalsPolicy::file asked
+  none_in_file,   // generated: the file has no normals (or not for every part)
+  stl_facets,     // generated: an STL stores one normal per facet, no smoothing
+  per_face,       // generated: every triangle's corners share one normal (per-face normals)
+  asked,          // generated: NormalsPolicy::generate
+};
+// One line for reports: "generated (crease angle 40 degrees): an STL stores
+// one normal per facet, which carries no smoothing".
+std::string describe(NormalsSource source, double crease_angle_degrees);
+
 struct ImportOptions {
   bool normalize = true;               // centre at the origin, largest extent 1
-  // Normals the file lacks are generated, split where the dihedral angle
+  // Normals are generated (NormalsPolicy), split where the dihedral angle
   // between faces exceeds this; the same default as edge extraction's creases
   // so that a shading discontinuity and a crease line coincide.
   double crease_angle_degrees = 40.0;
-  bool regenerate_normals = false;     // ignore the file's normals
+  NormalsPolicy normals = NormalsPolicy::automatic;
   float weld_tolerance = 0.0f;         // absolute, in the file's units; 0 welds exact duplicates only
   // Reverse faces wound inward, and normals pointing against the outward
   // winding, where that is unambiguous (a closed, consistently wound mesh:
@@ -41,9 +78,13 @@ struct ImportOptions {
 struct ImportReport {
   bool read_by_assimp = true;  // false: models/ply_reader.h read it
   std::size_t source_meshes = 0;
+  // The mesh as the reader gave it, before the clean-up (an STL: three
+  // vertices a triangle, less those assimp joined with equal normals).
+  std::size_t triangles_read = 0, vertices_read = 0;
   std::size_t degenerate_triangles_dropped = 0;
   std::size_t vertices_welded = 0;
   bool normals_generated = false;
+  NormalsSource normals = NormalsSource::file;
   MeshSanity sanity;  // before fix_winding
   WindingFix fix;
 };

@@ -104,6 +104,7 @@ models::Mesh load_case_mesh(const suite::ModelSpec& model, const MeshCache* cach
   if (!model.file.empty()) {
     models::ImportOptions options;
     options.fix_winding = model.fix_winding;
+    options.normals = model.normals;
     std::string key;
     if (cache) {
       {

@@ -195,7 +195,7 @@ std::string MeshCache::mesh_key(const fs::path& file, const models::ImportOption
   h.bytes(file.string().data(), file.string().size());  // the mesh's name is its path
   feed(o.normalize);
   feed(o.crease_angle_degrees);
-  feed(o.regenerate_normals);
+  feed(o.normals);
   feed(o.weld_tolerance);
   feed(o.fix_winding);
   feed(o.max_triangles);

@@ -41,7 +41,8 @@
 
 namespace gooch::runner {
 
-inline constexpr std::uint32_t kMeshCacheFormat = 3;  // 2: Mesh::closed_outward; 3: normals_can_vanish
+// 2: Mesh::closed_outward; 3: normals_can_vanish; 4: per-face normals (STL) replaced by generated ones
+inline constexpr std::uint32_t kMeshCacheFormat = 4;
 
 // A mesh as the cache keeps it.
 struct CachedMesh {

@@ -15,6 +15,7 @@
 #include "harness/scene/target_spec.h"
 #include "harness/scene/user_shader.h"
 #include "lighting/models.h"
+#include "models/mesh_import.h"
 #include "models/procedural.h"
 
 namespace gooch::suite {
@@ -25,6 +26,8 @@ struct ModelSpec {
   int tessellation = 0;                   // 0: the model's default
   std::map<std::string, double> options;  // further numeric options of the procedural model
   bool fix_winding = false;               // a mesh file: reverse faces wound inward (models/mesh_sanity.h)
+  // A mesh file: which normals shade it (models/mesh_import.h, NormalsPolicy).
+  models::NormalsPolicy normals = models::NormalsPolicy::automatic;
   std::string describe() const;           // "procedural:teapot(tess=8)" or the file path
   template <typename F>
   void visit(F&& f) const {
@@ -33,6 +36,7 @@ struct ModelSpec {
     f("tessellation", tessellation);
     f("options", options);
     f("fix_winding", fix_winding);
+    f("normals", normals);
   }
 };
 

@@ -299,6 +299,11 @@ void read_model(Reader& r, CaseSpec& c, const fs::path& dir, const LoadOptions& 
     c.model.file = suite_path(m, at, "file", *file, dir, options);
     check_named_input(m, at, "file", c.model.file, kMaxMeshFileBytes, "mesh file", true);
     if (auto b = m.boolean("fix_winding")) c.model.fix_winding = *b;
+    if (auto s = m.string("normals", {"auto", "file", "generate"})) {
+      c.model.normals = *s == "file"       ? models::NormalsPolicy::file
+                        : *s == "generate" ? models::NormalsPolicy::generate
+                                           : models::NormalsPolicy::automatic;
+    }
     m.finish();  // a mesh file takes no tessellation and no shape options
     return;
   }
@@ -812,7 +817,12 @@ const char* to_string(UnsupportedPolicy p) {
 }
 
 std::string ModelSpec::describe() const {
-  if (!file.empty()) return file.string() + (fix_winding ? " (fix_winding)" : "");
+  if (!file.empty()) {
+    return file.string() + (fix_winding ? " (fix_winding)" : "") +
+           (normals == models::NormalsPolicy::file       ? " (normals = file)"
+            : normals == models::NormalsPolicy::generate ? " (normals = generate)"
+                                                         : "");
+  }
   std::string s = "procedural:" + procedural;
   if (tessellation) s += "(tessellation=" + std::to_string(tessellation) + ")";
   for (const auto& [k, v] : options) s += " " + k + "=" + Reader::fmt(v);

@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include "harness/core/error.h"
+#include "models/edge_extraction.h"
 #include "models/procedural.h"
+#include "tests/support/cad_mesh_files.h"
 
 namespace gooch::models {
 namespace {
@@ -119,6 +121,87 @@ TEST_F(MeshImport, MissingNormalsAreGeneratedSplitAtCreases) {
   const Mesh m = import_mesh(write("cube.obj", obj_text(fixture())), {}, &report);
   EXPECT_TRUE(report.normals_generated);
   EXPECT_EQ(m.positions.size(), 24u);  // each of the 8 corners split three ways
+}
+
+// One mesh as CAD tools write it (tests/support/cad_mesh_files.h): an STL
+// (binary and ASCII) stores one normal per facet, an OBJ may store one `vn`
+// per face; neither says anything about smoothing. Each must import as the
+// indexed PLY without normals does, vertex for vertex and bit for bit, and
+// give its real creases only: the 64 rim edges, where faces meet at 90
+// degrees, and none of the side's edges (at most 26.6 degrees).
+TEST_F(MeshImport, EveryFormatOfOneMeshGivesTheSameMeshAndOnlyItsRealCreases) {
+  const testing::LatticePrism prism;
+  struct File {
+    fs::path path;
+    NormalsSource normals;
+  };
+  const std::vector<File> files = {
+      {write("prism.ply", prism.binary_ply()), NormalsSource::none_in_file},
+      {write("prism.stl", prism.binary_stl()), NormalsSource::stl_facets},
+      {write("prism_ascii.stl", prism.ascii_stl()), NormalsSource::stl_facets},
+      {write("prism.obj", prism.obj(testing::LatticePrism::ObjNormals::none)), NormalsSource::none_in_file},
+      {write("prism_vn.obj", prism.obj(testing::LatticePrism::ObjNormals::per_face)), NormalsSource::per_face},
+  };
+  ImportOptions keep;
+  keep.normalize = false;
+  const Mesh reference = import_mesh(files[0].path, keep);
+  ASSERT_EQ(reference.triangle_count(), testing::LatticePrism::kTriangles);
+  EXPECT_EQ(reference.positions.size(), testing::LatticePrism::kCreaseVertices);
+  const EdgeClassification reference_edges = classify_edges(reference);
+  for (const File& f : files) {
+    SCOPED_TRACE(f.path.filename().string());
+    ImportReport report;
+    const Mesh m = import_mesh(f.path, keep, &report);
+    EXPECT_EQ(report.normals, f.normals) << describe(report.normals, 40.0);
+    EXPECT_TRUE(report.normals_generated);
+    EXPECT_TRUE(m.warnings.empty());
+    EXPECT_TRUE(m.closed_outward);
+    EXPECT_EQ(m.positions, reference.positions);
+    EXPECT_EQ(m.normals, reference.normals);
+    EXPECT_EQ(m.indices, reference.indices);
+    const EdgeClassification e = classify_edges(m);
+    EXPECT_EQ(e.crease_edges.size(), testing::LatticePrism::kCreaseEdges);
+    EXPECT_EQ(e.split_normal_edge_count, 0u);
+    EXPECT_TRUE(e.boundary_edges.empty());
+    EXPECT_EQ(e.non_manifold_edge_count, 0u);
+    ASSERT_EQ(e.edges.size(), reference_edges.edges.size());
+    for (std::size_t i = 0; i < e.edges.size(); ++i) {
+      EXPECT_EQ(e.positions[e.edges[i].a], reference_edges.positions[reference_edges.edges[i].a]);
+      EXPECT_EQ(e.positions[e.edges[i].b], reference_edges.positions[reference_edges.edges[i].b]);
+    }
+    EXPECT_EQ(e.crease_edges, reference_edges.crease_edges);
+  }
+  // Every crease is a rim edge: both ends at z = 0, or both at z = 10.
+  for (std::uint32_t i : reference_edges.crease_edges) {
+    const Edge& e = reference_edges.edges[i];
+    EXPECT_EQ(reference_edges.positions[e.a].z, reference_edges.positions[e.b].z);
+  }
+}
+
+// The file's facet normals, where asked for: every edge of the STL splits
+// them, so every edge is a crease and every face shades flat.
+TEST_F(MeshImport, StlFacetNormalsAreKeptWhenAskedFor) {
+  const testing::LatticePrism prism;
+  ImportOptions file_normals;
+  file_normals.normals = NormalsPolicy::file;
+  ImportReport report;
+  const Mesh m = import_mesh(write("prism.stl", prism.binary_stl()), file_normals, &report);
+  EXPECT_EQ(report.normals, NormalsSource::file_asked);
+  EXPECT_FALSE(report.normals_generated);
+  // Creases: every edge between faces that are not coplanar (the normals
+  // of coplanar faces agree within the weld's 1 degree and are joined).
+  const EdgeClassification e = classify_edges(m);
+  std::size_t bent = 0;
+  for (std::uint32_t i : e.manifold_edges) {
+    const Edge& edge = e.edges[i];
+    bent += glm::dot(face_normal(e.positions, e.faces[edge.faces[0]]), face_normal(e.positions, e.faces[edge.faces[1]])) <
+                    std::cos(glm::radians(1.0))
+                ? 1
+                : 0;
+  }
+  EXPECT_GT(bent, testing::LatticePrism::kCreaseEdges);  // side edges, too
+  EXPECT_EQ(e.crease_edges.size(), bent);
+  EXPECT_EQ(e.split_normal_edge_count, bent - testing::LatticePrism::kCreaseEdges);
 }
 
 void expect_input_error(const fs::path& file, const std::string& expected) {

@@ -50,8 +50,8 @@ TEST(CaseFields, VisitNamesEveryFieldOfEveryCaseStruct) {
   }
   {
     const ModelSpec s;
-    [[maybe_unused]] const auto& [procedural, file, tessellation, options, fix_winding] = s;
-    EXPECT_EQ(visited_field_count(s), 5);
+    [[maybe_unused]] const auto& [procedural, file, tessellation, options, fix_winding, normals] = s;
+    EXPECT_EQ(visited_field_count(s), 6);
   }
   {
     const TransformSpec s;

@@ -355,6 +355,23 @@ TEST(SuiteFile, AMeshFileTakesNoTessellationOrShapeOptions) {
   EXPECT_NE(s.cases[0].model.describe().find("fix_winding"), std::string::npos);
   const std::string e = error_of(with_case("{ procedural = \"cube\", fix_winding = true }", "{ model = \"lambert\" }"));
   EXPECT_NE(e.find("fix_winding: not an option of 'cube'"), std::string::npos) << e;
+  // normals: automatic unless asked, one of three words, also part of the model's identity.
+  EXPECT_EQ(s.cases[0].model.normals, models::NormalsPolicy::automatic);
+  std::ofstream(dir / "m.stl") << "solid m\nendsolid m\n";
+  const Suite file_normals = parse_suite(with_case("{ file = \"m.stl\", normals = \"file\" }", "{ model = \"lambert\" }"),
+                                         dir / "suite.toml");
+  EXPECT_EQ(file_normals.cases[0].model.normals, models::NormalsPolicy::file);
+  EXPECT_NE(file_normals.cases[0].model.describe().find("(normals = file)"), std::string::npos);
+  const Suite generated = parse_suite(with_case("{ file = \"m.obj\", normals = \"generate\" }", "{ model = \"lambert\" }"),
+                                      dir / "suite.toml");
+  EXPECT_EQ(generated.cases[0].model.normals, models::NormalsPolicy::generate);
+  try {
+    parse_suite(with_case("{ file = \"m.obj\", normals = \"smooth\" }", "{ model = \"lambert\" }"), dir / "suite.toml");
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& refused) {
+    EXPECT_EQ(refused.code(), ExitCode::input);
+    EXPECT_NE(std::string(refused.what()).find("normals: expected one of"), std::string::npos) << refused.what();
+  }
   fs::remove_all(dir);
 }
 
