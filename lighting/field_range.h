@@ -13,15 +13,27 @@
 // suite drives each field to the ends and beyond (harness/stress), and
 // docs/suite-format.md lists them (a test keeps the table in step).
 
+#include <span>
+#include <string_view>
 #include <type_traits>
 
 namespace gooch::lighting {
 
 // A closed interval [lo, hi]; a vector field holds every component in it.
-// Integer fields hold whole numbers in it. Booleans carry no range.
+// Integer fields hold whole numbers in it. Booleans carry no range. An
+// integer field that picks one of a few behaviours may also name its values:
+// names[i] is the value lo + i, and a suite can give either (the name is
+// what the docs and the reports show).
 struct FieldRange {
   double lo = 0.0, hi = 1.0;
+  std::span<const std::string_view> names{};
   bool contains(double v) const { return v >= lo && v <= hi; }  // false for NaN
+  // The name of value v, or empty when the field names none.
+  std::string_view name_of(double v) const {
+    if (names.empty() || !contains(v) || v != double(static_cast<long long>(v))) return {};
+    const auto i = static_cast<std::size_t>(v - lo);
+    return i < names.size() ? names[i] : std::string_view{};
+  }
 };
 
 inline constexpr FieldRange kUnitRange{0.0, 1.0};

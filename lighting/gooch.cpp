@@ -23,7 +23,8 @@ Color gooch_warm(const GoochParams& p) { return clamp_display(Color(p.y, p.y, 0.
 Color gooch(const GoochParams& p, const Vec3& n, const Vec3& l, const Vec3& v) {
   const double t = 0.5 * (1.0 + glm::dot(n, l));
   const Color base = t * gooch_warm(p) + (1.0 - t) * gooch_cool(p);
-  return clamp_display(add_white_highlight(base, p.ks * phong_highlight(n, l, v, p.exponent)));
+  return clamp_display(
+      apply_highlight(p.highlight, base, p.ks * phong_highlight(n, l, v, p.exponent), glm::dot(n, l)));
 }
 
 }  // namespace gooch::lighting

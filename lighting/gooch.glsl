@@ -11,6 +11,7 @@ struct GoochParams {
   float beta;
   float ks;
   float exponent;
+  int highlight;
 };
 uniform GoochParams gooch;
 
@@ -18,5 +19,5 @@ vec3 shade(vec3 n, vec3 l, vec3 v) {
   float t = 0.5 * (1.0 + dot(n, l));
   vec3 base = t * gooch_warm(gooch.y, gooch.beta, gooch.kd) + (1.0 - t) * gooch_cool(gooch.b, gooch.alpha, gooch.kd);
   float h = phong_highlight(n, l, v, gooch.exponent);
-  return clamp_display(add_white_highlight(base, gooch.ks * h));
+  return clamp_display(apply_highlight(gooch.highlight, base, gooch.ks * h, dot(n, l)));
 }

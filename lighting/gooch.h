@@ -2,8 +2,9 @@
 // The full cool-to-warm model, SIG98 section 4.2, eq. 3 and Fig. 7:
 // k_cool = (0,0,b) + alpha*kd, k_warm = (y,y,0) + beta*kd,
 // I = t*k_warm + (1-t)*k_cool with t = (1 + l.n)/2 (warm on the lit side,
-// see lighting/tone.h), plus optional white Phong highlights.
-// GLSL twin: lighting/gooch.glsl.
+// see lighting/tone.h), plus optional white Phong highlights, blended
+// towards white by default or added as engines add them (`highlight`,
+// lighting/highlight.h). GLSL twin: lighting/gooch.glsl.
 //
 // Clamping: k_cool and k_warm are each clamped to [0,1] before the blend.
 // Eq. 3 can leave [0,1] (b + alpha*kd > 1), and the paper's OpenGL
@@ -16,6 +17,7 @@
 #include <string_view>
 
 #include "lighting/field_range.h"
+#include "lighting/highlight.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
@@ -50,7 +52,8 @@ struct GoochParams {
   // Defaults: b, y, alpha, beta from kCoolWarmDefault (McReynolds and
   // Blythe, above); ks = 1, exponent 30 our choice (SIG98 gives no exponent).
   // Ranges: in visit() (the one place; the suite reader enforces them);
-  // ks = 0 turns highlights off.
+  // ks = 0 turns highlights off; highlight picks how the highlight meets
+  // the tone (default SIG98's white blend).
   Color kd{0.75, 0.75, 0.75};
   double b = kCoolWarmDefault.b;
   double y = kCoolWarmDefault.y;
@@ -58,6 +61,7 @@ struct GoochParams {
   double beta = kCoolWarmDefault.beta;
   double ks = 1.0;
   double exponent = 30.0;
+  int highlight = highlight_white_blend;  // a HighlightBlend (lighting/highlight.h)
 
   template <typename F>
   void visit(F&& f) {
@@ -68,6 +72,7 @@ struct GoochParams {
     field(f, "beta", beta, kUnitRange);
     field(f, "ks", ks, kUnitRange);
     field(f, "exponent", exponent, kExponentRange);
+    field(f, "highlight", highlight, kHighlightBlendRange);
   }
 };
 

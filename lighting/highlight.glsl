@@ -10,4 +10,13 @@ float phong_highlight(vec3 n, vec3 l, vec3 v, float exponent) {
 
 vec3 add_white_highlight(vec3 c, float s) { return c + s * (vec3(1.0) - c); }
 
+// HIGHLIGHT_* are lighting/highlight.h's HighlightBlend values.
+const int HIGHLIGHT_ADDITIVE = 1;
+const int HIGHLIGHT_ADDITIVE_UNGATED = 2;
+vec3 apply_highlight(int blend, vec3 c, float s, float n_dot_l) {
+  if (blend == HIGHLIGHT_ADDITIVE) return n_dot_l > 0.0 ? c + vec3(s) : c;
+  if (blend == HIGHLIGHT_ADDITIVE_UNGATED) return c + vec3(s);
+  return add_white_highlight(c, s);
+}
+
 vec3 clamp_display(vec3 c) { return clamp(c, vec3(0.0), vec3(1.0)); }

@@ -121,7 +121,8 @@ Color metal(const MetalParams& p, const Vec3& n, const Vec3& l, const Vec3& v) {
   const double t = 0.5 * (1.0 + glm::dot(n, l));
   const Color shifted = t * gooch_warm(g) + (1.0 - t) * gooch_cool(g);
   const Color c = clamp_display(base + p.cool_warm_shift * (shifted - base));
-  return clamp_display(add_white_highlight(c, p.ks * phong_highlight(n, l, v, p.exponent)));
+  return clamp_display(
+      apply_highlight(p.highlight, c, p.ks * phong_highlight(n, l, v, p.exponent), glm::dot(n, l)));
 }
 
 }  // namespace gooch::lighting

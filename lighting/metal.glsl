@@ -24,6 +24,7 @@ struct MetalParams {
   float beta;
   float ks;
   float exponent;
+  int highlight;
 };
 uniform MetalParams metal;
 uniform float metal_stripes[64];  // kMaxMetalStripes; stripe_count are used
@@ -64,5 +65,5 @@ vec3 shade(vec3 n, vec3 l, vec3 v) {
   vec3 shifted = t * gooch_warm(metal.y, metal.beta, base) + (1.0 - t) * gooch_cool(metal.b, metal.alpha, base);
   vec3 c = clamp_display(base + metal.cool_warm_shift * (shifted - base));
   float h = phong_highlight(n, l, v, metal.exponent);
-  return clamp_display(add_white_highlight(c, metal.ks * h));
+  return clamp_display(apply_highlight(metal.highlight, c, metal.ks * h, dot(n, l)));
 }

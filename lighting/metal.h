@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "lighting/field_range.h"
+#include "lighting/highlight.h"
 #include "lighting/gooch.h"
 #include "lighting/vectors.h"
 
@@ -82,6 +83,7 @@ struct MetalParams {
   double beta = kCoolWarmDefault.beta;
   double ks = 0.3;
   double exponent = 40.0;
+  int highlight = highlight_white_blend;  // a HighlightBlend (lighting/highlight.h)
 
   template <typename F>
   void visit(F&& f) {
@@ -102,6 +104,7 @@ struct MetalParams {
     field(f, "beta", beta, kUnitRange);
     field(f, "ks", ks, kUnitRange);
     field(f, "exponent", exponent, kExponentRange);
+    field(f, "highlight", highlight, kHighlightBlendRange);
   }
 
   // What the per-field ranges cannot say: the rule, and the first way the

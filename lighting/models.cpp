@@ -116,6 +116,13 @@ std::string range_text(const FieldRange& r) {
   if constexpr (std::is_same_v<T, bool>) {
     return "true or false";
   } else if constexpr (std::is_integral_v<T>) {
+    if (!r.names.empty()) {
+      std::string names;
+      for (size_t i = 0; i < r.names.size(); ++i) {
+        names += (i == 0 ? "" : i + 1 == r.names.size() ? " or " : ", ") + ("`\"" + std::string(r.names[i]) + "\"`");
+      }
+      return names + " (or " + number_text(r.lo) + ".." + number_text(r.hi) + ")";
+    }
     return "integer " + number_text(r.lo) + ".." + number_text(r.hi);
   } else if constexpr (std::is_same_v<T, Vec3>) {
     return "each in [" + number_text(r.lo) + ", " + number_text(r.hi) + "]";
@@ -125,13 +132,14 @@ std::string range_text(const FieldRange& r) {
 }
 
 template <typename T>
-std::string value_text(const T& v) {
+std::string value_text(const T& v, [[maybe_unused]] const FieldRange& r) {
   if constexpr (std::is_same_v<T, bool>) {
     return v ? "true" : "false";
   } else if constexpr (std::is_same_v<T, Vec3>) {
     return "[" + number_text(v.x) + ", " + number_text(v.y) + ", " + number_text(v.z) + "]";
   } else {
-    return number_text(double(v));
+    const std::string_view name = r.name_of(double(v));
+    return name.empty() ? number_text(double(v)) : "`\"" + std::string(name) + "\"`";
   }
 }
 
@@ -158,7 +166,7 @@ std::string parameter_table_markdown() {
     visit_fields(p, [&](const char* name, const auto& value, const FieldRange& range) {
       using T = std::decay_t<decltype(value)>;
       table += "| " + (first ? "`" + std::string(m.name) + "`" : std::string()) + " | `" + name + "` | " +
-               value_text(value) + " | " + range_text<T>(range) + " |\n";
+               value_text(value, range) + " | " + range_text<T>(range) + " |\n";
       first = false;
     });
     std::visit(

@@ -7,6 +7,7 @@ struct RestrictedPhongParams {
   float ka;
   float ks;
   float exponent;
+  int highlight;
 };
 uniform RestrictedPhongParams restricted_phong;
 
@@ -14,5 +15,5 @@ vec3 shade(vec3 n, vec3 l, vec3 v) {
   float x = dot(n, l);
   vec3 base = clamp_display(restricted_phong.kd * restricted_phong.ka + restricted_phong.kd * max(0.0, x));
   float h = phong_highlight(n, l, v, restricted_phong.exponent);
-  return clamp_display(add_white_highlight(base, restricted_phong.ks * h));
+  return clamp_display(apply_highlight(restricted_phong.highlight, base, restricted_phong.ks * h, dot(n, l)));
 }

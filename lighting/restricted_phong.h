@@ -8,6 +8,7 @@
 #include <string>
 
 #include "lighting/field_range.h"
+#include "lighting/highlight.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
@@ -23,6 +24,7 @@ struct RestrictedPhongParams {
   double ka = 0.4;
   double ks = 1.0;
   double exponent = 30.0;
+  int highlight = highlight_white_blend;  // a HighlightBlend (lighting/highlight.h)
 
   template <typename F>
   void visit(F&& f) {
@@ -30,6 +32,7 @@ struct RestrictedPhongParams {
     field(f, "ka", ka, kUnitRange);
     field(f, "ks", ks, kUnitRange);
     field(f, "exponent", exponent, kExponentRange);
+    field(f, "highlight", highlight, kHighlightBlendRange);
   }
 
   // What the per-field ranges cannot say: the rule, and the first way the

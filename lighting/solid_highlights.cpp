@@ -6,7 +6,8 @@ namespace gooch::lighting {
 
 Color solid_highlights(const SolidHighlightsParams& p, const Vec3& n, const Vec3& l, const Vec3& v) {
   const Color base = clamp_display(p.kd);
-  return clamp_display(add_white_highlight(base, p.ks * phong_highlight(n, l, v, p.exponent)));
+  return clamp_display(
+      apply_highlight(p.highlight, base, p.ks * phong_highlight(n, l, v, p.exponent), glm::dot(n, l)));
 }
 
 }  // namespace gooch::lighting

@@ -5,11 +5,12 @@ struct SolidHighlightsParams {
   vec3 kd;
   float ks;
   float exponent;
+  int highlight;
 };
 uniform SolidHighlightsParams solid_highlights;
 
 vec3 shade(vec3 n, vec3 l, vec3 v) {
   vec3 base = clamp_display(solid_highlights.kd);
   float h = phong_highlight(n, l, v, solid_highlights.exponent);
-  return clamp_display(add_white_highlight(base, solid_highlights.ks * h));
+  return clamp_display(apply_highlight(solid_highlights.highlight, base, solid_highlights.ks * h, dot(n, l)));
 }

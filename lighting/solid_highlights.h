@@ -5,6 +5,7 @@
 // GLSL twin: lighting/solid_highlights.glsl.
 
 #include "lighting/field_range.h"
+#include "lighting/highlight.h"
 #include "lighting/vectors.h"
 
 namespace gooch::lighting {
@@ -15,12 +16,14 @@ struct SolidHighlightsParams {
   Color kd{0.5, 0.5, 0.5};
   double ks = 1.0;
   double exponent = 30.0;
+  int highlight = highlight_white_blend;  // a HighlightBlend (lighting/highlight.h)
 
   template <typename F>
   void visit(F&& f) {
     field(f, "kd", kd, kUnitRange);
     field(f, "ks", ks, kUnitRange);
     field(f, "exponent", exponent, kExponentRange);
+    field(f, "highlight", highlight, kHighlightBlendRange);
   }
 };
 

@@ -391,7 +391,15 @@ void read_lighting(Reader& r, CaseSpec& c) {
     } else if constexpr (std::is_same_v<T, bool>) {
       if (auto v = l.boolean(field)) value = *v;
     } else if constexpr (std::is_integral_v<T>) {
-      if (auto v = l.integer(field, int(range.lo), int(range.hi))) value = T(*v);
+      const toml::node* n = t->get(field);
+      if (!range.names.empty() && n && n->is_string()) {
+        // A field that names its values takes the name (lighting/field_range.h).
+        const std::vector<std::string> names(range.names.begin(), range.names.end());
+        const auto name = l.string(field, names);
+        value = T(range.lo) + T(std::find(names.begin(), names.end(), *name) - names.begin());
+      } else if (auto v = l.integer(field, int(range.lo), int(range.hi))) {
+        value = T(*v);
+      }
     } else if constexpr (std::is_same_v<T, glm::dvec3>) {
       if (auto v = l.numbers(field, 3, range.lo, range.hi)) value = vec3_of(*v);
     } else {
@@ -852,10 +860,12 @@ std::map<std::string, std::string> CaseSpec::describe() const {
   d["lighting.model"] = std::string(lighting::model_name(lighting));
   std::visit(
       [&](auto params) {
-        params.visit([&](const char* field, const auto& value) {
+        params.visit([&](const char* field, const auto& value, const lighting::FieldRange& range) {
           using T = std::decay_t<decltype(value)>;
           if constexpr (std::is_same_v<T, double> || std::is_integral_v<T>) {
-            d[std::string("lighting.") + field] = Reader::fmt(double(value));
+            const std::string_view value_name = range.name_of(double(value));
+            d[std::string("lighting.") + field] =
+                value_name.empty() ? Reader::fmt(double(value)) : std::string(value_name);
           } else if constexpr (std::is_same_v<T, glm::dvec3>) {
             d[std::string("lighting.") + field] = v3(value);
           } else if constexpr (std::is_same_v<T, glm::dvec2>) {

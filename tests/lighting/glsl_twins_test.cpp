@@ -57,6 +57,21 @@ std::vector<TwinCase> twin_cases() {
   shifted.cool_warm_shift = 0.6;
   shifted.axis = Vec3(0.3, 0.9, 0.2);
   cases.push_back({"metal cool-to-warm", shifted});
+  // The engines' highlights (lighting/highlight.h) in every model that has
+  // the field; the sweep reaches n.l <= 0 with r.v > 0, where only the gate
+  // of "additive" tells it from "additive_ungated".
+  for (const lighting::ModelInfo& m : lighting::model_list()) {
+    for (const int blend : {lighting::highlight_additive, lighting::highlight_additive_ungated}) {
+      AnyParams p = lighting::default_params(m.name);
+      bool has = false;
+      lighting::visit_fields(p, [&](const char* name, auto& value) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(value)>, int>) {
+          if (std::string(name) == "highlight") value = blend, has = true;
+        }
+      });
+      if (has) cases.push_back({std::string(m.name) + " highlight " + std::string(lighting::kHighlightBlendNames[blend]), p});
+    }
+  }
   return cases;
 }
 

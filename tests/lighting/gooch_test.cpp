@@ -57,6 +57,44 @@ TEST(Gooch, HighlightBlendsTowardsWhite) {
   EXPECT_TRUE(color_near(gooch(p, kHalfNormal, kLight, kHalfView), base + (0.5 / 16.0) * (Color(1.0) - base), 1e-12));
 }
 
+TEST(Gooch, AdditiveHighlightIsAddedWhereLitThenClamped) {
+  GoochParams p = kParams;
+  p.ks = 0.5;
+  p.exponent = 8.0;
+  const double t = 0.5 * (1.0 + kHalfX);
+  const Color base = t * gooch_warm(p) + (1.0 - t) * gooch_cool(p);
+  GoochParams additive = p;
+  additive.highlight = highlight_additive;
+  EXPECT_TRUE(color_near(gooch(additive, kHalfNormal, kLight, kHalfView), base + Color(0.5 / 16.0), 1e-12));
+  // At the mirror direction the sum leaves [0,1] in red; the model clamps it.
+  const Color full = base + Color(0.5);
+  ASSERT_GT(full.x, 1.0);
+  EXPECT_TRUE(color_near(gooch(additive, kHalfNormal, kLight, kMirrorView), clamp_display(full), 1e-12));
+  GoochParams white = p;
+  white.highlight = highlight_white_blend;
+  EXPECT_EQ(gooch(white, kHalfNormal, kLight, kMirrorView), gooch(p, kHalfNormal, kLight, kMirrorView));
+}
+
+TEST(Gooch, OnlyTheGatedAdditiveHighlightVanishesFacingAwayFromTheLight) {
+  // n.l < 0 with the view along the mirror of l: r.v = 1, a full highlight
+  // for every variant but the gated one.
+  const Vec3 n(0.0, 0.0, 1.0);
+  const Vec3 l = glm::normalize(Vec3(1.0, 0.0, -0.2));
+  const Vec3 r = 2.0 * glm::dot(n, l) * n - l;
+  const Vec3 v = glm::normalize(r);
+  ASSERT_LT(glm::dot(n, l), 0.0);
+  GoochParams p = kParams;
+  p.ks = 0.25;
+  const double t = 0.5 * (1.0 + glm::dot(n, l));
+  const Color base = t * gooch_warm(p) + (1.0 - t) * gooch_cool(p);
+  p.highlight = highlight_additive;
+  EXPECT_TRUE(color_near(gooch(p, n, l, v), base, 1e-12));
+  p.highlight = highlight_additive_ungated;
+  EXPECT_TRUE(color_near(gooch(p, n, l, v), clamp_display(base + Color(0.25)), 1e-12));
+  p.highlight = highlight_white_blend;
+  EXPECT_TRUE(color_near(gooch(p, n, l, v), base + 0.25 * (Color(1.0) - base), 1e-12));
+}
+
 TEST(Gooch, EndsOutsideTheUnitRangeAreClamped) {
   // b + alpha*kd = 0.9 + 0.5 = 1.4 > 1 in blue; y + beta*kd = 0.8 + 0.5 in red/green.
   const GoochParams p{Color(1.0), 0.9, 0.8, 0.5, 0.5, 0.0, 30.0};

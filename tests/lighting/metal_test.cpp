@@ -95,7 +95,7 @@ TEST(Metal, TheStripeTableCacheFollowsEveryField) {
     EXPECT_EQ(cached, fresh) << path;
     ++fields;
   });
-  EXPECT_EQ(fields, 17);  // one change a field of visit() (axis and kd: their x)
+  EXPECT_EQ(fields, 18);  // one change a field of visit() (axis and kd: their x)
 }
 
 TEST(Metal, TheStripeNearestTheLightIsWhite) {

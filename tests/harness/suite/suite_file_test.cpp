@@ -194,6 +194,33 @@ TEST(SuiteFile, ACoolToWarmPresetSetsTheEndsAndKeysBesideItOverride) {
   EXPECT_NE(e.find("model 'lambert' has no cool-to-warm ends"), std::string::npos) << e;
 }
 
+TEST(SuiteFile, TheHighlightVariantIsGivenByNameOrNumber) {
+  const auto case_of = [](const std::string& table) {
+    return parse_suite("[[case]]\nname = \"c\"\nmodel = \"sphere\"\nlighting = " + table + "\n", "/tmp/x/suite.toml")
+        .cases.at(0);
+  };
+  const suite::CaseSpec plain = case_of("{ model = \"gooch\" }");
+  EXPECT_EQ(std::get<lighting::GoochParams>(plain.lighting).highlight, lighting::highlight_white_blend);
+  EXPECT_EQ(plain.describe().at("lighting.highlight"), "white_blend");
+  const suite::CaseSpec additive = case_of("{ model = \"gooch\", highlight = \"additive\" }");
+  EXPECT_EQ(std::get<lighting::GoochParams>(additive.lighting).highlight, lighting::highlight_additive);
+  EXPECT_EQ(additive.describe().at("lighting.highlight"), "additive");
+  EXPECT_EQ(std::get<lighting::MetalParams>(case_of("{ model = \"metal\", highlight = 2 }").lighting).highlight,
+            lighting::highlight_additive_ungated);
+  EXPECT_EQ(std::get<lighting::SolidHighlightsParams>(
+                case_of("{ model = \"solid_highlights\", highlight = \"additive_ungated\" }").lighting)
+                .highlight,
+            lighting::highlight_additive_ungated);
+
+  std::string e = error_of("[[case]]\nname = \"c\"\nmodel = \"sphere\"\nlighting = { model = \"gooch\", highlight = \"add\" }\n");
+  EXPECT_NE(e.find(":4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("highlight: expected one of white_blend, additive, additive_ungated, got \"add\""), std::string::npos)
+      << e;
+  // Models whose highlight is additive already (phong) or a second GL pass (two_light) have no such field.
+  e = error_of("[[case]]\nname = \"c\"\nmodel = \"sphere\"\nlighting = { model = \"phong\", highlight = \"additive\" }\n");
+  EXPECT_NE(e.find("highlight"), std::string::npos) << e;
+}
+
 TEST(SuiteFile, AFigureMayMeasureLightness) {
   const Suite s = parse_suite(std::string(kCase) + "[[figure]]\nname = \"f\"\nmeasure = \"lightness\"\nrows = [[\"c\"]]\n",
                               "/tmp/x/suite.toml");
