@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "harness/accept/bless_from.h"
 #include "harness/cli/commands.h"
 #include "harness/core/error.h"
 #include "harness/core/paths.h"
@@ -122,6 +123,9 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
   // bless writes only references and provenance, inside the suite's folder;
   // the others only into their output folder, never the suite's.
   if (mode != runner::Mode::bless) run.out_dir = output_folder(s, o.out, what);
+  if (!run.images_renderer_key.empty() && o.images.empty()) {
+    throw Error(ExitCode::usage, "--renderer-key: only with --images (a render's key is the renderer's own)");
+  }
   if (!o.images.empty()) {
     if (run.incremental) throw Error(ExitCode::usage, "--incremental: not with --images (nothing is rendered)");
     std::error_code ec;
@@ -252,6 +256,42 @@ report::RunResults run_here(SuiteOptions& o, const suite::Suite& s, runner::RunO
   return runner::run_suite(s, renderer, run, references);
 }
 
+struct BlessFrom {
+  std::string run;
+  std::vector<std::string> statuses;
+  bool write_default = false, force = false;
+};
+
+// bless --from RUN: the run's images accepted (harness/accept/bless_from.h).
+int bless_from(const SuiteOptions& o, const BlessFrom& from) {
+  if (o.run.bless_all || !o.shard.empty() || o.isolate || o.profile || o.run.explain) {
+    throw Error(ExitCode::usage, "bless --from: renders nothing; --all, --shard, --isolate, --profile and --explain "
+                                 "are not for it");
+  }
+  const suite::Suite s = suite::load_suite(o.suite, o.load);
+  const accept::RunManifest run = accept::read_run(from.run);
+  accept::BlessFromOptions options;
+  options.case_glob = o.run.case_glob;
+  for (const std::string& st : from.statuses) options.statuses.push_back(parse_status(st));
+  options.for_renderer = o.run.bless_for_renderer;
+  if (options.for_renderer && options.for_renderer->empty()) {
+    throw Error(ExitCode::usage, "bless --from --for-renderer: name the key (the run's key is the default)");
+  }
+  options.write_default = from.write_default;
+  options.force = from.force;
+  const std::vector<accept::Acceptance> plan = accept::plan_acceptance(s, run, options);
+  if (plan.empty()) {
+    std::printf("bless --from %s: nothing to accept (no case warned, failed or lacked a reference)\n",
+                run.results_file.string().c_str());
+    return 0;
+  }
+  const std::vector<accept::Accepted> done = accept::accept(s, plan);
+  for (const accept::Accepted& a : done) std::printf("%s\n", accept::accepted_line(a, s).c_str());
+  std::printf("accepted %zu case%s from %s (run of %s)\n", done.size(), done.size() == 1 ? "" : "s",
+              run.results_file.string().c_str(), run.results.started_at.c_str());
+  return 0;
+}
+
 }  // namespace
 
 Run add_render_command(CLI::App& app) {
@@ -279,6 +319,9 @@ Run add_check_command(CLI::App& app) {
   app.add_flag("--incremental", o->run.incremental,
                "skip cases whose inputs and reference are unchanged since they last passed (state in --out)");
   app.add_flag("--force", o->run.force, "with --incremental: render every case anyway (and refresh the state)");
+  app.add_option("--renderer-key", o->run.images_renderer_key,
+                 "with --images: the renderer key the images were rendered under, so that its keyed baselines "
+                 "judge them (default: each image's provenance file beside it, as gooch render writes it)");
   app.add_option("--images", o->images,
                  "judge the images another program rendered, one a case (DIR/<case>.png or .exr, named as "
                  "`gooch render` names them), instead of rendering; a missing one is that case's error");
@@ -308,8 +351,25 @@ Run add_bless_command(CLI::App& app) {
                      "reference, only where the render fails against the baseline check would pick; KEY: the key's "
                      "first fields instead (e.g. llvmpipe-128); the default and other keys' files are never written")
           ->expected(0, 1);
-  return [o, keyed, for_renderer]() {
+  auto from = std::make_shared<BlessFrom>();
+  app.add_option("--from", from->run,
+                 "accept a check's own images as baselines, without rendering: RUN is its --out folder or its "
+                 "results.json (a CI artifact); writes the run's keyed baselines (or --for-renderer KEY's, or "
+                 "the default with --default); refuses (exit 6, naming the case) an image whose hash is not the "
+                 "manifest's, or a case or suite changed since the run");
+  app.add_option("--status", from->statuses, "with --from: only cases of these statuses (comma-separated: warn, "
+                                             "flaky, fail, missing-reference)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"warn", "flaky", "fail", "missing-reference"}));
+  app.add_flag("--default", from->write_default, "with --from: write the default reference, not a keyed baseline");
+  app.add_flag("--force", from->force, "with --from: accept a case whose spec changed since the run (never another "
+                                       "suite's, never an image the run did not produce)");
+  return [o, keyed, for_renderer, from]() {
     if (keyed->count() > 0) o->run.bless_for_renderer = *for_renderer;
+    if (!from->run.empty()) return bless_from(*o, *from);
+    if (!from->statuses.empty() || from->write_default || from->force) {
+      throw Error(ExitCode::usage, "--status, --default and --force are options of bless --from RUN");
+    }
     return run_mode(*o, runner::Mode::bless, "bless");
   };
 }

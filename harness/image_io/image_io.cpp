@@ -122,6 +122,13 @@ void write_image(const std::string& path, const ImageF& image, const WriteOption
               batch);
 }
 
+std::string encode_image(const std::string& path, const ImageF& image, const WriteOptions& options) {
+  const profile::Scope timed(profile::Stage::encode);
+  const std::vector<unsigned char> bytes =
+      png_path(path) ? png::encode(path, image, options) : image_backend().encode_float(path, image, options);
+  return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
 void write_image(const std::string& path, const Image8& image, const WriteOptions& options, DurableBatch* batch) {
   const profile::Scope timed(profile::Stage::encode);
   write_bytes(path, png_path(path) ? png::encode(path, image, options)

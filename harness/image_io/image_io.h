@@ -68,6 +68,10 @@ inline std::string writable_image_extensions_text() {
 // (files.h: DurableBatch).
 void write_image(const std::string& path, const ImageF& image, const WriteOptions& options = {},
                  DurableBatch* batch = nullptr);
+// The bytes write_image would write to `path` (its extension picks the
+// format), for a caller that hashes them before writing them
+// (harness/accept/manifest.h).
+std::string encode_image(const std::string& path, const ImageF& image, const WriteOptions& options = {});
 void write_image(const std::string& path, const Image8& image, const WriteOptions& options = {},
                  DurableBatch* batch = nullptr);
 

@@ -90,6 +90,12 @@ json to_json(const CaseResult& c) {
   if (!c.adjustments.empty()) j["adjustments"] = c.adjustments;
   j["warnings"] = c.warnings;
   if (!c.profile.empty()) j["profile"] = to_json(c.profile);
+  if (const CaseManifest* m = c.manifest ? &*c.manifest : nullptr) {
+    j["manifest"] = {{"actual", m->actual},           {"actual_sha256", m->actual_sha256},
+                     {"baseline", m->baseline},       {"renderer_key", m->renderer_key},
+                     {"spec_hash", m->spec_hash},     {"suite_hash", m->suite_hash},
+                     {"tool_version", m->tool_version}, {"reduced_samples", m->reduced_samples}};
+  }
   return j;
 }
 
@@ -301,6 +307,19 @@ CaseResult case_from(const Reader& r, const std::string& source, int version) {
   c.render_ms = r.has("render_ms") ? r.number("render_ms") : 0.0;
   c.compare_ms = r.has("compare_ms") ? r.number("compare_ms") : 0.0;
   if (r.has("profile")) c.profile = stages_from(r, "profile", source);
+  if (r.has("manifest")) {
+    const Reader m = r.object("manifest");
+    CaseManifest cm;
+    cm.actual = m.string("actual");
+    cm.actual_sha256 = m.string("actual_sha256");
+    cm.baseline = m.string("baseline");
+    cm.renderer_key = m.string("renderer_key");
+    cm.spec_hash = m.string("spec_hash");
+    cm.suite_hash = m.string("suite_hash");
+    cm.tool_version = m.string("tool_version");
+    cm.reduced_samples = m.has("reduced_samples") && m.boolean("reduced_samples");
+    c.manifest = std::move(cm);
+  }
   return c;
 }
 

@@ -9,7 +9,8 @@
 // "renderer", "started_at", "shard", "summary": {...} (written for readers,
 // ignored when read), "cases": [{"suite", "name", "status", "message",
 // "tolerance": {...}, "metrics": {...} (absent when none), "parameters",
-// "images", "render_ms", "compare_ms"}]}. Field names are those of the
+// "images", "render_ms", "compare_ms", "manifest": {...} (cases a reviewer
+// may accept, results.h: CaseManifest)}]}. Field names are those of the
 // structs in results.h and image_compare.h.
 
 #include <nlohmann/json_fwd.hpp>

@@ -48,6 +48,24 @@ struct RunProfile {
   bool operator==(const RunProfile&) const = default;
 };
 
+// What a check produced for a case a reviewer may accept as its new baseline
+// (`gooch bless --from`, harness/accept/bless_from.h): written for the cases
+// that warn, are flaky, fail or have no reference, whose actual image the run
+// kept. Paths are relative: `actual` to the run's folder, `baseline` to the
+// suite's folder (informative: bless --from derives the file it writes from
+// the suite, never from here).
+struct CaseManifest {
+  std::string actual;          // the image as the baseline would hold it, e.g. "images/sphere.actual.png"
+  std::string actual_sha256;   // SHA-256 of that file's bytes, lower-case hex
+  std::string baseline;        // the file it would become for renderer_key, e.g. "refs/sphere@llvmpipe-256.png"
+  std::string renderer_key;    // the key the image was rendered (or judged) under; "" when none is known
+  std::string spec_hash;       // accept::spec_hash of the case as the run read it
+  std::string suite_hash;      // accept::suite_hash of the suite as the run read it
+  std::string tool_version;
+  bool reduced_samples = false;  // rendered with fewer samples than written: a keyed baseline only
+  bool operator==(const CaseManifest&) const = default;
+};
+
 struct CaseResult {
   std::string suite, name;
   Status status = Status::pass;
@@ -72,6 +90,7 @@ struct CaseResult {
   // report shows them; they do not change the status.
   std::vector<std::string> warnings;
   std::vector<StageTime> profile;  // with --profile: this case's stages
+  std::optional<CaseManifest> manifest;  // check: what may be accepted (above)
 
   std::string id() const { return suite + "/" + name; }
   bool operator==(const CaseResult&) const = default;

@@ -13,6 +13,7 @@
 #include <optional>
 #include <thread>
 
+#include "harness/accept/manifest.h"
 #include "harness/compare/flip.h"
 #include "harness/compare/image_compare.h"
 #include "harness/core/crash_guard.h"
@@ -75,6 +76,31 @@ std::optional<compare::CompareResults> header_size_mismatch(const suite::CaseSpe
   return header_size_mismatch(spec, read_image_info(spec.reference.string()));
 }
 
+// Written into every image of a case: how its values are to be read.
+std::string colour_note(const suite::CaseSpec& spec) {
+  return spec.srgb_output ? "linear shading, sRGB-encoded output"
+                          : "display values, no transfer function (as SIG98 shades)";
+}
+
+// The actual image of a case, as the report shows it (images/<stem>.actual.png);
+// for a case a reviewer may accept (result.manifest, accept/manifest.h) written
+// as its baseline would hold it, hashed, and named in the manifest.
+void write_actual(const suite::CaseSpec& spec, const ImageF& actual, const Provenance& provenance,
+                  const RunOptions& options, DurableBatch* batch, report::CaseResult& result) {
+  const std::string display = "images/" + file_stem(spec.name) + ".actual.png";
+  std::string candidate;
+  if (result.manifest && accept::acceptable_status(result.status) && writable_image_path(spec.reference.string())) {
+    std::map<std::string, std::string> metadata = {{"gooch:case", spec.name},
+                                                   {"gooch:colour", colour_note(spec)},
+                                                   {"gooch:renderer", provenance.gl_renderer},
+                                                   {"gooch:renderer-key", result.manifest->renderer_key}};
+    std::erase_if(metadata, [](const auto& kv) { return kv.second.empty(); });  // PNG text holds no empty value
+    candidate = accept::write_candidate(spec, actual, options.out_dir, metadata, batch, *result.manifest);
+  }
+  if (candidate != display) write_image((options.out_dir / display).string(), actual, report_png(), batch);
+  result.images["actual"] = display;
+}
+
 // Compares one rendered case against its expected image and writes the
 // images the report shows, into `batch` (durable when run_suite commits it,
 // before it returns). Runs on the worker thread; what it throws becomes the
@@ -82,8 +108,8 @@ std::optional<compare::CompareResults> header_size_mismatch(const suite::CaseSpe
 // `stored`: the case's stored reference, read once (reference_prefetch.h);
 // null against the truth, whose image `references` makes.
 void check_case(const suite::CaseSpec& spec, const ImageF& actual, StoredReference* stored,
-                const ReferenceSource& references, const RunOptions& options, DurableBatch* batch,
-                report::CaseResult& result) {
+                const ReferenceSource& references, const RunOptions& options, const Provenance& provenance,
+                DurableBatch* batch, report::CaseResult& result) {
   const profile::Scope timed(profile::Stage::compare);  // what no inner stage (decode, encode, write) takes
   const fs::path images = options.out_dir / "images";
   const std::string stem = file_stem(spec.name);
@@ -97,8 +123,7 @@ void check_case(const suite::CaseSpec& spec, const ImageF& actual, StoredReferen
       result.status = report::to_status(compare::judge(*mismatch, spec.tolerance, &why));
       result.message = why;
       result.metrics = *mismatch;
-      write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
-      result.images["actual"] = "images/" + stem + ".actual.png";
+      write_actual(spec, actual, provenance, options, batch, result);
       return;
     }
   }
@@ -110,8 +135,7 @@ void check_case(const suite::CaseSpec& spec, const ImageF& actual, StoredReferen
   if (!found) {
     result.status = Status::missing_reference;
     result.message = "no reference image: " + label + " (run gooch bless to create it)";
-    write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
-    result.images["actual"] = "images/" + stem + ".actual.png";
+    write_actual(spec, actual, provenance, options, batch, result);
     return;
   }
   ImageF flip_map;
@@ -137,10 +161,7 @@ void check_case(const suite::CaseSpec& spec, const ImageF& actual, StoredReferen
   }
   result.images["reference"] = "images/" + stem + ".reference.png";
   const bool failed = result.status != Status::pass;
-  if (failed || options.write_all_images) {
-    write_image((images / (stem + ".actual.png")).string(), actual, report_png(), batch);
-    result.images["actual"] = "images/" + stem + ".actual.png";
-  }
+  if (failed || options.write_all_images) write_actual(spec, actual, provenance, options, batch, result);
   if (failed && !metrics.size_mismatch) {
     write_image((images / (stem + ".diff.png")).string(), compare::difference_image(actual, expected),
                 report_png(), batch);
@@ -164,27 +185,6 @@ void check_case(const suite::CaseSpec& spec, const ImageF& actual, StoredReferen
   }
 }
 
-// The depth that holds a case's render as GL read it back, in a file of
-// `extension`: EXR in half for rgba16f targets and in float otherwise (an
-// 8-bit value k/255 is exact in float, not in half), bit for bit; PNG in 8
-// bits for rgba8 targets (exact) and 16 bits for float ones (the closest a
-// PNG holds). Other formats: as for EXR where OpenImageIO can.
-WriteOptions exact_write_options(const suite::CaseSpec& spec, const std::string& extension) {
-  WriteOptions w;
-  const bool float_target = spec.color_format != scene::ColorFormat::rgba8;
-  if (extension == ".png") {
-    w.depth = float_target ? PixelDepth::u16 : PixelDepth::u8;
-  } else {
-    w.depth = spec.color_format == scene::ColorFormat::rgba16f ? PixelDepth::f16 : PixelDepth::f32;
-  }
-  return w;
-}
-
-// Written into every image of a case: how its values are to be read.
-std::string colour_note(const suite::CaseSpec& spec) {
-  return spec.srgb_output ? "linear shading, sRGB-encoded output"
-                          : "display values, no transfer function (as SIG98 shades)";
-}
 
 // Writes `actual` as the case's reference and its provenance, unless the
 // old reference still passes (and --all was not given). Runs on the worker
@@ -239,7 +239,7 @@ void bless_case(const suite::Suite& suite, const suite::CaseSpec& spec, const fs
   w.metadata["gooch:colour"] = colour_note(spec);
   w.metadata["gooch:renderer"] = provenance.gl_renderer;
   w.metadata["gooch:renderer-key"] = provenance.renderer_key;
-  const WriteOptions exact = exact_write_options(spec, target.extension().string());
+  const WriteOptions exact = accept::exact_write_options(spec, target.extension().string());
   w.depth = exact.depth;
   write_image(target.string(), actual, w);  // atomic: temporary file, then rename
   nlohmann::json prov = to_json(provenance);
@@ -258,16 +258,21 @@ void bless_case(const suite::Suite& suite, const suite::CaseSpec& spec, const fs
 // render: writes the case's image into the output folder. Runs on the
 // worker thread; what it throws becomes the case's result in as_case_result.
 void write_render(const suite::CaseSpec& spec, const ImageF& image, const RunOptions& options,
-                  report::CaseResult& result) {
+                  const Provenance& provenance, report::CaseResult& result) {
   const bool exr = options.render_format == RenderFormat::exr ||
                    (options.render_format == RenderFormat::automatic &&
                     spec.color_format != scene::ColorFormat::rgba8);
   const char* suffix = exr ? ".exr" : ".png";
   const std::string path = output_file(options.out_dir, spec.name, suffix).string();
-  WriteOptions w = exact_write_options(spec, suffix);
+  WriteOptions w = accept::exact_write_options(spec, suffix);
   w.metadata["gooch:case"] = spec.name;
   w.metadata["gooch:colour"] = colour_note(spec);
   write_image(path, image, w);
+  // What rendered it, for check --images to pick the keyed baselines of its renderer key.
+  nlohmann::json prov = to_json(provenance);
+  prov["case"] = spec.name;
+  prov["image"] = file_stem(spec.name) + suffix;
+  write_text_atomically(output_file(options.out_dir, spec.name, ".provenance.json"), prov.dump(2) + "\n");
   result.images["actual"] = file_stem(spec.name) + suffix;
   result.message = "wrote " + path;
 }
@@ -436,6 +441,8 @@ class CasePipeline {
 
  private:
   void report(report::CaseResult r) {
+    // A manifest entry only for a case whose image was kept to accept.
+    if (r.manifest && (r.manifest->actual.empty() || !accept::acceptable_status(r.status))) r.manifest.reset();
     console_.finish(r);
     if (options_.on_case_result) options_.on_case_result(r);
     run_.cases.push_back(std::move(r));
@@ -481,6 +488,7 @@ struct RunShared {
   const Provenance& provenance;
   DurableBatch& report_images;
   ReferencePrefetch* prefetch;  // the stored references read ahead, or null: read when compared
+  const std::vector<const suite::CaseSpec*>& selected;  // each case as the suite writes it, by case index
 };
 
 // The job that finishes a rendered case in the run's mode, on the worker.
@@ -496,11 +504,15 @@ std::function<report::CaseResult()> finishing_job(const RunShared& run, const su
           if (!run.options.against_truth) {
             stored = run.prefetch ? run.prefetch->take(std::size_t(case_index), spec) : read_stored_reference(spec);
           }
-          check_case(spec, image, stored ? &*stored : nullptr, run.references, run.options, &run.report_images, r);
+          check_case(spec, image, stored ? &*stored : nullptr, run.references, run.options, run.provenance,
+                     &run.report_images, r);
+          if (r.manifest && !r.manifest->actual.empty()) {
+            r.manifest->spec_hash = accept::spec_hash(*run.selected[std::size_t(case_index)], run.suite.dir);
+          }
           break;
         }
         case Mode::bless: bless_case(run.suite, spec, bless_target, image, run.options, run.provenance, r); break;
-        case Mode::render: write_render(spec, image, run.options, r); break;
+        case Mode::render: write_render(spec, image, run.options, run.provenance, r); break;
       }
     });
   };
@@ -563,6 +575,7 @@ struct ResolvedCase {
   std::vector<std::string> adjustments;  // what was changed to run it here
   std::string not_run;                   // why it is not run, with not_run_status
   Status not_run_status = Status::pass;
+  std::string running_key;               // the key it is rendered (or its image judged) under
 };
 
 // What keeps `spec` from running as written on this context, or "": the
@@ -635,7 +648,7 @@ void apply_unsupported_policy(ResolvedCase& c, const suite::CaseSpec& original, 
 // nothing renders, so nothing is unsupported).
 ResolvedCase resolve_for_renderer(const suite::CaseSpec& original, const std::string& running,
                                   const gl::ContextInfo* info, const RunOptions& options) {
-  ResolvedCase c{original, original.reference, "", "", {}, "", Status::pass};
+  ResolvedCase c{original, original.reference, "", "", {}, "", Status::pass, running};
   if (info) apply_unsupported_policy(c, original, running, *info, options);
   const bool reduced = !c.adjustments.empty();
   if (reduced && options.mode == Mode::bless && !options.bless_for_renderer) {
@@ -777,8 +790,14 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   // says where the images came from instead of naming this machine's GL,
   // and its renderer key is empty (the images' renderer is not known here),
   // so the default references judge them.
-  const Provenance provenance = renderer.has_context() ? current_provenance(renderer.context().info())
-                                                       : images_provenance(options.images_dir.string());
+  Provenance provenance = renderer.has_context() ? current_provenance(renderer.context().info())
+                                                 : images_provenance(options.images_dir.string());
+  if (!options.images_dir.empty() && !options.images_renderer_key.empty()) {
+    if (const std::string why = key_problem(options.images_renderer_key); !why.empty()) {
+      throw Error(ExitCode::usage, "--renderer-key " + options.images_renderer_key + ": " + why);
+    }
+    provenance.renderer_key = options.images_renderer_key;
+  }
   if (options.mode == Mode::bless && options.bless_for_renderer && !options.bless_for_renderer->empty()) {
     const std::string& key = *options.bless_for_renderer;
     if (const std::string why = key_problem(key); !why.empty()) throw Error(ExitCode::usage, "--for-renderer: " + why);
@@ -791,7 +810,10 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   std::vector<ResolvedCase> resolved;
   resolved.reserve(selected.size());
   for (const suite::CaseSpec* c : selected) {
-    resolved.push_back(resolve_for_renderer(*c, provenance.renderer_key,
+    const std::string key = provenance.renderer_key.empty() && !options.images_dir.empty()
+                                ? accept::image_renderer_key(options.images_dir, c->name)
+                                : provenance.renderer_key;
+    resolved.push_back(resolve_for_renderer(*c, key,
                                             renderer.has_context() ? &renderer.context().info() : nullptr, options));
   }
   std::vector<const suite::CaseSpec*> cases, runnable;
@@ -803,6 +825,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   // would end the run before a case is skipped).
   prepare_run(suite, runnable, renderer, options);
   report::RunResults run = new_run(suite, options, provenance);
+  const std::string suite_hash = accept::suite_hash(suite);
   IncrementalState incremental(options);
   // The report's images are made durable in batches (files.h: one syncfs
   // and cheap fsyncs instead of two fsyncs an image): the worker commits
@@ -823,7 +846,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
       prefetch = &own_prefetch.emplace(cases);
     }
   }
-  const RunShared shared{suite, options, references, provenance, report_images, prefetch};
+  const RunShared shared{suite, options, references, provenance, report_images, prefetch, selected};
   {
     CasePipeline pipeline(options, int(cases.size()), run, options.pipeline);
     for (std::size_t index = 0; index < cases.size(); ++index) {
@@ -831,6 +854,10 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
       const int case_index = int(index);
       const profile::CaseScope this_case(case_index);
       report::CaseResult result = new_case_result(suite, resolved[index], options);
+      if (options.mode == Mode::check && !options.against_truth) {
+        result.manifest = accept::case_manifest(suite, *selected[index], resolved[index].running_key,
+                                                !resolved[index].adjustments.empty(), suite_hash);
+      }
       if (options.explain) {
         std::fprintf(options.console, "%s:\n%s", spec.name.c_str(), renderer.plan(spec).describe().c_str());
       }

@@ -85,6 +85,11 @@ struct RunOptions {
   // (DIR/<case>.png, or DIR/<case>.exr); a missing, ambiguous or unreadable
   // image is that case's error (exit 4), the other cases are judged.
   std::filesystem::path images_dir;
+  // check --images --renderer-key KEY: the key the images were rendered
+  // under, so that keyed baselines judge them; empty: each image's own, from
+  // the provenance file `gooch render` writes beside it
+  // (<case>.provenance.json), else none (the default references judge it).
+  std::string images_renderer_key;
   RenderFormat render_format = RenderFormat::automatic;  // render: the files written
   // Each case's finishing (compare, bless or write) on a worker thread while
   // the next cases render, and check's stored references read ahead on

@@ -20,13 +20,13 @@ add_dependencies(harness_tests gooch)
 # round trips, truth --analytic-sphere) end to end through the gooch binary,
 # on image files written by the tests; Gl* suites run gooch render/check.
 gooch_add_test_binary(cli GL
-  SOURCES cli/compare_command_test.cpp cli/check_images_test.cpp cli/baselines_test.cpp
-  LIBS gooch_image_io gooch_compare nlohmann_json::nlohmann_json)
+  SOURCES cli/compare_command_test.cpp cli/check_images_test.cpp cli/baselines_test.cpp cli/bless_from_test.cpp
+  LIBS gooch_image_io gooch_compare gooch_accept nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>" GOOCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests gooch)
 
 # Further areas of harness/ with test binaries of their own.
-foreach(area core compare image_io report truth scene suite runner bench)
+foreach(area core compare image_io report truth scene suite runner bench accept)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

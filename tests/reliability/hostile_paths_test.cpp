@@ -106,9 +106,10 @@ TEST_F(GlHostilePaths, DistinctNamesNeverShareAFile) {
   const testing::GoochRun r = gooch({"render", suite().string(), "--out", out.string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto files = snapshot(out);
-  EXPECT_EQ(files.size(), 5u);
-  for (const char* f : {"caf~C3~A9.png", "caf~C3~A8.png", "a~20b.png", "a_b.png", "a~7E20b.png"}) {
-    EXPECT_TRUE(files.count(f)) << f;
+  EXPECT_EQ(files.size(), 10u);  // each case's image and the provenance beside it
+  for (const char* f : {"caf~C3~A9", "caf~C3~A8", "a~20b", "a_b", "a~7E20b"}) {
+    EXPECT_TRUE(files.count(std::string(f) + ".png")) << f;
+    EXPECT_TRUE(files.count(std::string(f) + ".provenance.json")) << f;
   }
 }
 
