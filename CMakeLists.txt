@@ -55,9 +55,10 @@ gooch_layer(truth    harness/truth     GL_FREE OIIO_FREE  USES scene image light
 gooch_layer(report   harness/report    GL_FREE OIIO_FREE  USES compare core)  # JSON, JUnit, HTML, console
 gooch_layer(accept   harness/accept    GL_FREE            USES suite report image_io)  # run manifests, bless --from
 gooch_layer(runner   harness/runner                       USES suite report render truth image_io accept)  # check, bless, render
+gooch_layer(review   harness/review    GL_FREE            USES accept)  # gooch review: the report served, accept buttons
 gooch_layer(stress   harness/stress                       USES render)        # numerical stress
 gooch_layer(bench    harness/bench                        USES runner)        # time against error
-gooch_layer(cli      harness/cli       TARGET gooch       USES bench stress runner accept)  # the gooch command
+gooch_layer(cli      harness/cli       TARGET gooch       USES bench stress runner accept review)  # the gooch command
 gooch_layer(testing  harness/testing   GL_FREE            USES compare image_io)  # GoogleTest expectations for other projects
 
 get_property(gooch_layers GLOBAL PROPERTY GOOCH_LAYERS)

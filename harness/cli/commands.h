@@ -46,6 +46,7 @@ Run add_sample_command(CLI::App& app);
 Run add_render_command(CLI::App& app);
 Run add_check_command(CLI::App& app);
 Run add_bless_command(CLI::App& app);
+Run add_review_command(CLI::App& app);
 Run add_figures_command(CLI::App& app);
 Run add_report_command(CLI::App& app);
 Run add_stress_command(CLI::App& app);

@@ -64,6 +64,8 @@ int main(int argc, char** argv) {
   add(&cli::add_render_command, "render", "Render every case of a suite to an image");
   add(&cli::add_check_command, "check", "Render every case and compare it with its reference; write reports");
   add(&cli::add_bless_command, "bless", "Write reference images of new and failing cases (all with --all), atomically");
+  add(&cli::add_review_command, "review",
+      "Serve a check's report on 127.0.0.1 to review it and accept its images as baselines (as bless --from)");
   add(&cli::add_compare_command, "compare",
       "Compare two images (PNG, EXR, TIFF, ...) by a suite's pass rule: exit 0 pass, 1 warn, 2 fail, 6 unreadable "
       "or sizes differ");
