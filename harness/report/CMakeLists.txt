@@ -9,4 +9,4 @@ target_link_libraries(gooch_report PUBLIC gooch_compare gooch_core PUBLIC nlohma
 # (like shaders) and inlined into index.html so the report folder needs
 # nothing else.
 gooch_embed_files(gooch_report NAMESPACE gooch::report FUNCTION report_asset_table
-  FILES harness/report/report.css harness/report/report.js)
+  FILES harness/report/report.css harness/report/report.js harness/report/review.css harness/report/review.js)

@@ -4,6 +4,8 @@
 
 
 #include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -63,7 +65,9 @@ class Page {
   void figure(const std::string& caption, const std::string* path) {
     open("figure");
     if (path && image_exists(*path)) {
-      raw("<img src=\"" + escape_html(url_path(*path)) + "\" alt=\"" + escape_html(caption) + "\"/>");
+      // Lazily: a report of a thousand cases loads the images of the ones in view.
+      raw("<img src=\"" + escape_html(url_path(*path)) + "\" alt=\"" + escape_html(caption) +
+          "\" loading=\"lazy\" decoding=\"async\"/>");
     } else {
       element("div", "no " + caption, {{"class", "missing"}});
     }
@@ -131,7 +135,8 @@ void tolerance_table(Page& p, const Tolerance& t) {
 
 void case_section(Page& p, const CaseResult& c, int index) {
   const std::string status_class = std::string("s-") + to_string(c.status);
-  p.open("section", {{"class", "case " + status_class}, {"id", "case-" + std::to_string(index)}});
+  p.open("section", {{"class", "case " + status_class}, {"id", "case-" + std::to_string(index)},
+                     {"data-index", std::to_string(index - 1)}});
   p.open("h2");
   p.element("span", status_label(c.status), {{"class", "badge " + status_class}});
   p.text(c.id());
@@ -160,7 +165,7 @@ void case_section(Page& p, const CaseResult& c, int index) {
     if (const std::string* diff = find_image(c, "diff")) p.figure("difference", diff);
     if (reference && actual && p.image_exists(*reference) && p.image_exists(*actual)) {
       p.open("figure", {{"class", "swap"}});
-      p.raw("<img src=\"" + escape_html(url_path(*reference)) + "\" data-a=\"" + escape_html(url_path(*reference)) +
+      p.raw("<img loading=\"lazy\" src=\"" + escape_html(url_path(*reference)) + "\" data-a=\"" + escape_html(url_path(*reference)) +
             "\" data-b=\"" + escape_html(url_path(*actual)) +
             "\" data-a-label=\"reference\" data-b-label=\"actual\" alt=\"reference and actual, swapped on hover\"/>");
       p.open("figcaption");
@@ -220,6 +225,42 @@ void profile_section(Page& p, const RunProfile& profile) {
   cells("sum", profile.main_ms(), num(other), "", "");
   cells("unaccounted (start-up, reports)", profile.wall_ms - profile.main_ms(), "", "", "");
   p.close("table");
+}
+
+// What review.js needs of each case, as JSON that is text to both an HTML
+// and an XML parser: '<', '>' and '&' as \u escapes.
+std::string review_data(const std::vector<const CaseResult*>& order) {
+  nlohmann::json cases = nlohmann::json::array();
+  for (const CaseResult* c : order) {
+    nlohmann::json images = nlohmann::json::object();
+    for (const auto& [role, path] : c->images) images[role] = url_path(path);
+    nlohmann::json j = {{"id", c->id()},          {"name", c->name}, {"status", to_string(c->status)},
+                        {"message", c->message}, {"images", images}, {"accept", c->manifest.has_value()}};
+    if (c->metrics) {
+      const CompareResults& m = *c->metrics;
+      j["width"] = m.width;
+      j["height"] = m.height;
+      if (std::isfinite(m.rms)) j["rms"] = m.rms;
+      if (std::isfinite(m.max_error)) j["max_error"] = m.max_error;
+      j["max_x"] = m.max_x;
+      j["max_y"] = m.max_y;
+      if (m.flip_mean && std::isfinite(*m.flip_mean)) j["flip_mean"] = *m.flip_mean;
+      if (m.flip_max && std::isfinite(*m.flip_max)) j["flip_max"] = *m.flip_max;
+    }
+    cases.push_back(std::move(j));
+  }
+  const std::string text = cases.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::string out;
+  out.reserve(text.size());
+  for (char ch : text) {
+    switch (ch) {
+      case '<': out += "\\u003c"; break;
+      case '>': out += "\\u003e"; break;
+      case '&': out += "\\u0026"; break;
+      default: out += ch;
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -329,11 +370,21 @@ std::string html_report(const RunResults& results, const HtmlReportOptions& opti
     if (a->status != b->status) return int(a->status) > int(b->status);
     return std::tie(a->suite, a->name) < std::tie(b->suite, b->name);
   });
+  p.raw("<div id=\"cases\">\n");
   int index = 0;
   for (const CaseResult* c : order) case_section(p, *c, ++index);
+  p.raw("</div>\n");
 
+  // The cases as data for the reviewer's page (review.js), in section order.
+  p.raw("<script type=\"application/json\" id=\"gooch-cases\">");
+  p.raw(review_data(order));
+  p.raw("</script>\n");
+  p.raw("<style>/*<![CDATA[*/\n");
+  p.raw(report_asset("review.css"));
+  p.raw("/*]]>*/</style>\n");
   p.raw("<script>//<![CDATA[\n");
   p.raw(report_asset("report.js"));
+  p.raw(report_asset("review.js"));
   p.raw("//]]></script>\n</body>\n</html>\n");
   return p.take();
 }
