@@ -825,7 +825,10 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   // would end the run before a case is skipped).
   prepare_run(suite, runnable, renderer, options);
   report::RunResults run = new_run(suite, options, provenance);
-  const std::string suite_hash = accept::suite_hash(suite);
+  const std::string suite_hash = [&] {
+    const profile::Scope timed(profile::Stage::suite_read);  // of the suite; OpenSSL's first use sets it up
+    return accept::suite_hash(suite);
+  }();
   IncrementalState incremental(options);
   // The report's images are made durable in batches (files.h: one syncfs
   // and cheap fsyncs instead of two fsyncs an image): the worker commits
