@@ -154,6 +154,10 @@ void case_section(Page& p, const CaseResult& c, int index) {
     p.close("ul");
   }
 
+  // The images and tables in a <template>: inert until review.js shows the
+  // case, so that a report of a thousand cases is parsed, not laid out and
+  // loaded, before the first one is shown.
+  p.raw("<template class=\"details\">");
   const std::string* reference = find_image(c, "reference");
   const std::string* actual = find_image(c, "actual");
   if (!c.images.empty()) {
@@ -200,6 +204,7 @@ void case_section(Page& p, const CaseResult& c, int index) {
     p.row(st.stage, num(st.main_ms + st.other_ms) + " ms" + (st.hits ? " (" + std::to_string(st.hits) + " hits)" : ""));
   }
   p.close("table");
+  p.raw("</template>\n");
   p.close("section");
 }
 

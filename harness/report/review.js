@@ -5,6 +5,8 @@
 // zoomed to the pixel (nearest neighbour, up to 32x) with both images' RGBA
 // values and their difference under the cursor. Served by `gooch review`,
 // it also accepts cases (the server's /api, which takes case names only).
+// Each case's images and tables arrive in a template, shown (and their
+// images loaded) once the case is selected.
 // Nothing here uses the network beyond the report's own folder or server.
 // Inside CDATA in the page: the one sequence it must never hold is the end
 // of a CDATA section.
@@ -174,6 +176,12 @@
     viewer.removeAttribute('data-loaded');
     if (!c) { if (viewer.parentNode) viewer.parentNode.removeChild(viewer); return; }
     c.section.classList.add('current');
+    // The case's images and tables (html_report.cpp keeps them inert in a template).
+    var details = c.section.querySelector('template.details');
+    if (details) {
+      c.section.appendChild(details.content.cloneNode(true));
+      c.section.removeChild(details);
+    }
     var h2 = c.section.querySelector('h2');
     c.section.insertBefore(viewer, h2 ? h2.nextSibling : c.section.firstChild);
     viewer.setAttribute('data-case', c.name);
