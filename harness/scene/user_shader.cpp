@@ -1,6 +1,7 @@
 #include "harness/scene/user_shader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <map>
 #include <regex>
@@ -135,7 +136,7 @@ bool included_once(const std::vector<std::string>& lines, const std::vector<bool
 
 class Composer {
  public:
-  explicit Composer(const IncludeOptions& options) : options_(options) {}
+  Composer(const IncludeOptions& options, const ShaderDefines& defines) : options_(options), defines_(defines) {}
 
   UserShaderSource compose(const fs::path& stage) {
     const fs::path path = fs::absolute(stage).lexically_normal();
@@ -257,6 +258,7 @@ class Composer {
       check_version(directive(lines[i]).second, at);
       source_.version_line = int(i) + 1;
       append(lines[i] + "\n");
+      append(define_lines(defines_));
       ++i;
       line_directive(file, long(i) + 1);
     } else {
@@ -329,6 +331,7 @@ class Composer {
   }
 
   const IncludeOptions& options_;
+  const ShaderDefines& defines_;
   UserShaderSource source_;
   std::vector<fs::path> paths_;
   std::vector<std::string> names_;
@@ -339,8 +342,61 @@ class Composer {
 
 }  // namespace
 
-UserShaderSource compose_user_shader(const fs::path& stage, const IncludeOptions& options) {
-  return Composer(options).compose(stage);
+std::string define_name_problem(std::string_view name) {
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  if (name.empty()) return "a define needs a name";
+  if (std::isdigit(static_cast<unsigned char>(name[0])) || !std::all_of(name.begin(), name.end(), word)) {
+    return "'" + std::string(name) + "' is not a macro name: letters, digits and '_', not starting with a digit";
+  }
+  if (name.rfind("GL_", 0) == 0) return "'" + std::string(name) + "': names starting with GL_ are reserved to GLSL";
+  if (name.find("__") != std::string_view::npos) {
+    return "'" + std::string(name) + "': names holding \"__\" are reserved to GLSL and the driver";
+  }
+  if (name == "defined") return "'defined' is the preprocessor's operator, not a macro name";
+  return "";
+}
+
+std::string define_value_problem(std::string_view value) {
+  if (const auto nl = value.find_first_of("\n\r"); nl != std::string_view::npos) {
+    return std::string("a value is the rest of one #define line: it may not hold a ") +
+           (value[nl] == '\n' ? "newline" : "carriage return") + " (byte " + std::to_string(nl + 1) + ")";
+  }
+  std::string printable(value);
+  std::replace(printable.begin(), printable.end(), '\t', ' ');
+  if (const std::string c = first_control_character(printable); !c.empty()) {
+    return "a value may not hold control characters (" + c + ")";
+  }
+  if (!value.empty() && value.back() == '\\') {
+    return "a value may not end in '\\': it would join the next line to the #define";
+  }
+  // An open /* would comment out the lines after the #define, the user's
+  // first lines among them.
+  bool in_comment = false;
+  for (std::size_t k = 0; k + 1 < value.size(); ++k) {
+    if (!in_comment && value[k] == '/' && value[k + 1] == '/') break;
+    if (!in_comment && value[k] == '/' && value[k + 1] == '*') in_comment = true, ++k;
+    else if (in_comment && value[k] == '*' && value[k + 1] == '/') in_comment = false, ++k;
+  }
+  if (in_comment) return "a value may not open a /* comment it does not close";
+  return "";
+}
+
+std::string define_lines(const ShaderDefines& defines) {
+  std::string out;
+  for (const auto& [name, value] : defines) out += "#define " + name + (value.empty() ? "" : " " + value) + "\n";
+  return out;
+}
+
+UserShaderSource compose_user_shader(const fs::path& stage, const IncludeOptions& options,
+                                     const ShaderDefines& defines) {
+  // The suite reader checks each define where it is written; these checks
+  // stand for the callers that do not (gooch shader-info -D).
+  for (const auto& [name, value] : defines) {
+    std::string problem = define_name_problem(name);
+    if (problem.empty()) problem = define_value_problem(value);
+    if (!problem.empty()) throw Error(ExitCode::input, "define " + name + ": " + problem);
+  }
+  return Composer(options, defines).compose(stage);
 }
 
 std::string name_user_lines(std::string_view log, const std::vector<std::string>& files) {

@@ -40,6 +40,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -78,13 +79,39 @@ struct UserShaderSource {
   }
 };
 
+// ---- Variants: preprocessor defines ----------------------------------------
+//
+// An engine compiles one file several times with `#define`s prepended (Magnum's
+// Phong.frag, QGIS's gooch.frag with DATA_DEFINED); a case names them
+// (`defines = { NAME = "value", OTHER = "" }`) and the composer writes them
+// right after the stage file's `#version` line, one `#define NAME value` a
+// line, in name order (the map's), in both stages. The `#line` that follows
+// the #version line numbers the user's lines as ever, so messages keep
+// naming the user's file and line.
+using ShaderDefines = std::map<std::string, std::string>;
+
+// What is wrong with a define's name, or "" when nothing is: it must be a C
+// identifier and not one GLSL reserves (a GL_ prefix, "__" anywhere: GLSL
+// 4.60 section 3.3) or "defined".
+std::string define_name_problem(std::string_view name);
+// What is wrong with a define's value, or "": the value is the rest of one
+// line, so no line break or other control character but tab, no trailing
+// backslash (it would splice the next line, gooch's #line, into the macro)
+// and no /* comment left open (it would swallow the user's first lines).
+std::string define_value_problem(std::string_view value);
+// The lines written after #version: "#define NAME value\n" each, in name order
+// ("#define NAME\n" for an empty value).
+std::string define_lines(const ShaderDefines& defines);
+
 // Reads `stage` and what it includes through read_input_file (regular
-// files of at most kMaxShaderFileBytes each). Throws
+// files of at most kMaxShaderFileBytes each), with `defines` written after
+// its #version line. Throws
 // gooch::Error(ExitCode::input) with "file:line: what" for a missing or
 // unreadable file, an include not found (naming where it looked), a file
 // outside confine_to, a cycle, the depth or size limits, or a #version this
-// does not take.
-UserShaderSource compose_user_shader(const std::filesystem::path& stage, const IncludeOptions& options);
+// does not take; "define NAME: what" for a define the checks above refuse.
+UserShaderSource compose_user_shader(const std::filesystem::path& stage, const IncludeOptions& options,
+                                     const ShaderDefines& defines = {});
 
 // A driver's info log with every leading source reference (Mesa
 // "2:20012(3): error", NVIDIA "2(20012) : error", AMD "ERROR: 2:20012:")
@@ -171,8 +198,9 @@ struct UserShaderSpec {
   std::string normal_attribute = "normal";
   std::string output;                               // the colour output; empty: the only one there is
   std::vector<UniformBinding> uniforms;
+  ShaderDefines defines;                            // written after #version in both stages
   std::string where;                                // the suite's file:line:column of the `shader` table
-  UserShaderSource vertex_source, fragment_source;  // composed when the suite is read
+  UserShaderSource vertex_source, fragment_source;  // composed when the suite is read, with the defines
   // A name for the program cache and messages: the stage files' names.
   std::string describe() const;
   template <typename F>
@@ -184,6 +212,7 @@ struct UserShaderSpec {
     f("normal_attribute", normal_attribute);
     f("output", output);
     f("uniforms", uniforms);
+    f("defines", defines);
     f("where", where);
     f("vertex_source", vertex_source);
     f("fragment_source", fragment_source);

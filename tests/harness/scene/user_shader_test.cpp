@@ -211,6 +211,81 @@ TEST(UserShaderLog, DriverLogsNameTheUsersFilesAndLines) {
   EXPECT_EQ(name_user_lines("warning: something\n0:5(1): error", files), "warning: something\n0:5(1): error");
 }
 
+TEST_F(UserShader, DefinesFollowTheVersionLineInNameOrderAndTheUsersLinesKeepTheirNumbers) {
+  write("inc/once.glsl", "#pragma once\nfloat f() { return 1.0; }\n");
+  write("s.frag", "// engine header\n#version 330 core\n#include <once.glsl>\nvoid main() {}\n");
+  write("v150.frag", "#version 150\nvoid main() {}\n");
+  options_.include_dirs = {dir_ / "inc"};
+  const ShaderDefines defines{{"ZED", "1"}, {"ALPHA", ""}, {"MID", "vec3(0.5, 0.25, 1.0)"}};
+  const UserShaderSource s = compose_user_shader(dir_ / "s.frag", options_, defines);
+  // Written in name order right after #version, before the #line that makes
+  // the stage file's third line line 3 of source string 1 again.
+  const std::string expected_head = "// engine header\n#version 330 core\n#define ALPHA\n#define MID vec3(0.5, 0.25, 1.0)\n"
+                                    "#define ZED 1\n#line 10003 1\n";
+  EXPECT_EQ(s.text.substr(0, expected_head.size()), expected_head) << s.text;
+  EXPECT_EQ(s.version_line, 2);
+  // Once per stage: not again around the included file.
+  std::size_t count = 0;
+  for (std::size_t at = s.text.find("#define"); at != std::string::npos; at = s.text.find("#define", at + 1)) ++count;
+  EXPECT_EQ(count, 3u) << s.text;
+  // GLSL 1.50 numbers the line after #line one more: the #line says one less.
+  const UserShaderSource old = compose_user_shader(dir_ / "v150.frag", options_, {{"A", "2"}});
+  EXPECT_EQ(old.text, "#version 150\n#define A 2\n#line 10001 1\nvoid main() {}\n");
+  // Without defines the text is what it was.
+  EXPECT_EQ(compose_user_shader(dir_ / "v150.frag", options_).text, "#version 150\n#line 10001 1\nvoid main() {}\n");
+}
+
+TEST(UserShaderDefines, NamesMustBeIdentifiersGlslDoesNotReserve) {
+  for (const char* good : {"A", "_x", "COOL_TO_WARM", "light_count2", "GLX", "gl_x"}) {
+    EXPECT_EQ(define_name_problem(good), "") << good;
+  }
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {"", "needs a name"},
+      {"2D", "not a macro name"},
+      {"A-B", "not a macro name"},
+      {"A B", "not a macro name"},
+      {"A=1", "not a macro name"},
+      {"GL_core_profile", "GL_ are reserved"},
+      {"GL_", "GL_ are reserved"},
+      {"__LINE__", "\"__\" are reserved"},
+      {"MY__NAME", "\"__\" are reserved"},
+      {"defined", "preprocessor's operator"},
+  };
+  for (const auto& [name, why] : bad) {
+    EXPECT_NE(define_name_problem(name).find(why), std::string::npos) << name << ": " << define_name_problem(name);
+  }
+}
+
+TEST(UserShaderDefines, ValuesAreTheRestOfOneLine) {
+  for (const char* good : {"", "1", "vec3(0.5)", "a\tb", "x /* note */ + 1", "y // trailing comment /*", "\"s\""}) {
+    EXPECT_EQ(define_value_problem(good), "") << good;
+  }
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {"1\n#define B 2", "newline (byte 2)"},
+      {"1\r", "carriage return (byte 2)"},
+      {std::string("a\0b", 3), "control characters (U+0000 at byte 2)"},
+      {"a\x1b[31m", "control characters (U+001B"},
+      {"1 \\", "end in '\\'"},
+      {"x /* open", "open a /* comment"},
+  };
+  for (const auto& [value, why] : bad) {
+    EXPECT_NE(define_value_problem(value).find(why), std::string::npos) << value << ": " << define_value_problem(value);
+  }
+}
+
+TEST_F(UserShader, ComposingRefusesADefineTheChecksRefuse) {
+  write("s.frag", "#version 330 core\nvoid main() {}\n");
+  for (const ShaderDefines& d : {ShaderDefines{{"GL_X", "1"}}, ShaderDefines{{"A", "1\n2"}}}) {
+    try {
+      compose_user_shader(dir_ / "s.frag", options_, d);
+      ADD_FAILURE() << d.begin()->first << " composed";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::input);
+      EXPECT_EQ(std::string(e.what()).rfind("define " + d.begin()->first + ": ", 0), 0u) << e.what();
+    }
+  }
+}
+
 TEST(UserShaderBuiltins, EveryQuantityHasOneName) {
   std::vector<std::string> names;
   for (const BuiltinInfo& b : builtin_quantities()) {

@@ -33,8 +33,8 @@ TEST(CaseFields, VisitNamesEveryFieldOfEveryCaseStruct) {
   {
     const scene::UserShaderSpec s;
     [[maybe_unused]] const auto& [vertex, fragment, include_dirs, position_attribute, normal_attribute, output,
-                                  uniforms, where, vertex_source, fragment_source] = s;
-    EXPECT_EQ(visited_field_count(s), 10);
+                                  uniforms, defines, where, vertex_source, fragment_source] = s;
+    EXPECT_EQ(visited_field_count(s), 11);
   }
   {
     const scene::UserShaderSource s;
