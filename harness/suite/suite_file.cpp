@@ -433,7 +433,32 @@ void read_edges(Reader& r, CaseSpec& c) {
   e.finish();
 }
 
-// `shader = { vertex, fragment, include, attributes, output, uniforms }`:
+// `shader.defines = { NAME = "value", OTHER = "" }`: the variant of the
+// user's files to compile (harness/scene/user_shader.h, ShaderDefines),
+// merged over the defaults' by name. Names and values are checked here, so
+// a bad one is an error at its key or value, before anything is composed.
+void read_shader_defines(Reader& sh, scene::UserShaderSpec& spec) {
+  const toml::table* t = sh.table("defines");
+  if (!t) return;
+  for (const auto& [key, node] : *t) {
+    const std::string name(key.str());
+    const auto fail = [&](const toml::source_region& at, const std::string& what) {
+      throw Error(ExitCode::input, position(sh.file(), at) + ": " + sh.where() + ": defines: " + what);
+    };
+    if (const std::string problem = scene::define_name_problem(name); !problem.empty()) fail(key.source(), problem);
+    const auto value = node.value_exact<std::string>();
+    if (!value) {
+      fail(node.source(), "'" + name + "': expected a string, the macro's text (\"3\", or \"\" for a bare #define), got " +
+                              Reader::type_name(node));
+    }
+    if (const std::string problem = scene::define_value_problem(*value); !problem.empty()) {
+      fail(node.source(), "'" + name + "': " + problem);
+    }
+    spec.defines[name] = *value;
+  }
+}
+
+// `shader = { vertex, fragment, include, attributes, output, uniforms, defines }`:
 // the user's own GLSL (harness/scene/user_shader.h). Keys merge over the
 // defaults' like every table, bindings by uniform name. What GL alone
 // knows (the active uniforms, their types) is checked when the program is
@@ -546,6 +571,7 @@ void read_shader(Reader& r, CaseSpec& c, const fs::path& dir, const LoadOptions&
       }
     }
   }
+  read_shader_defines(sh, spec);
   sh.finish();
 }
 
@@ -719,8 +745,8 @@ void complete_shader(const fs::path& file, const toml::table& t, const toml::tab
   include.display_root = dir;
   if (!options.read_outside_suite) include.confine_to = dir;
   try {
-    spec.vertex_source = scene::compose_user_shader(spec.vertex, include);
-    spec.fragment_source = scene::compose_user_shader(spec.fragment, include);
+    spec.vertex_source = scene::compose_user_shader(spec.vertex, include, spec.defines);
+    spec.fragment_source = scene::compose_user_shader(spec.fragment, include, spec.defines);
   } catch (const Error& e) {
     throw Error(e.code(), here + e.what());
   }
@@ -913,6 +939,8 @@ std::map<std::string, std::string> CaseSpec::describe() const {
     d["shader.attributes"] = "position = " + shader->position_attribute + ", normal = " + shader->normal_attribute;
     d["shader.output"] = shader->output.empty() ? "(the only output)" : shader->output;
     for (const scene::UniformBinding& b : shader->uniforms) d["shader.uniforms." + b.uniform] = b.value.describe();
+    // Quoted as the suite writes them, so that an empty value shows.
+    for (const auto& [macro, value] : shader->defines) d["shader.defines." + macro] = "\"" + value + "\"";
   }
   return d;
 }

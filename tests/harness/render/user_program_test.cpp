@@ -161,6 +161,31 @@ TEST_F(GlUserProgram, ACompileErrorNamesTheUsersFileAndLineThroughIncludes) {
   EXPECT_NE(e.find("undeclared_thing"), std::string::npos) << e;
 }
 
+// A variant is the same file with other defines: its errors name the user's
+// file and line, not the composed text's (the defines shift every line after #version).
+TEST_F(GlUserProgram, ACompileErrorInOneVariantNamesTheUsersFileAndLine) {
+  const fs::path vert = write("v.vert", "#version 330 core\nin vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n");
+  const fs::path frag = write("v.frag",
+                              "#version 330 core\nout vec4 c;\nvoid main() {\n#ifdef BROKEN\n"
+                              "  c = vec4(undeclared_in_variant, 1.0);\n#else\n  c = TINT;\n#endif\n}\n");
+  scene::IncludeOptions o;
+  o.display_root = dir_;
+  const auto variant = [&](const scene::ShaderDefines& d) {
+    return link_user_program(scene::compose_user_shader(vert, o, d), scene::compose_user_shader(frag, o, d), "p", "",
+                             "");
+  };
+  EXPECT_NE(variant({{"TINT", "vec4(1.0)"}}).id(), 0u);
+  std::string e = error_of([&] { variant({{"BROKEN", ""}, {"A", "1"}, {"B", "2"}}); });
+  (void)context->take_debug_messages();
+  EXPECT_NE(e.find("v.frag:5("), std::string::npos) << e;
+  EXPECT_NE(e.find("undeclared_in_variant"), std::string::npos) << e;
+  // A value that does not compile shows where the macro is used.
+  e = error_of([&] { variant({{"TINT", "vec4(nowhere)"}}); });
+  (void)context->take_debug_messages();
+  EXPECT_NE(e.find("v.frag:7("), std::string::npos) << e;
+  EXPECT_NE(e.find("nowhere"), std::string::npos) << e;
+}
+
 TEST_F(GlUserProgram, TheInterfaceNamesStructArrayMembersWithTheirTypes) {
   const UserProgram p(world_spec());
   const ProgramInterface& in = p.interface();

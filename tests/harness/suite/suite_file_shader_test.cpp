@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "harness/core/error.h"
+#include "harness/core/fields.h"
 #include "harness/suite/suite_file.h"
 
 namespace gooch::suite {
@@ -126,6 +127,89 @@ TEST_F(SuiteShader, TextureCoordinatesAreRefusedBecauseNoModelHasThem) {
 TEST_F(SuiteShader, AShaderOutsideTheSuiteFolderIsRefused) {
   const std::string e = error_of("[case.shader]\nvertex = \"../x.vert\"\nfragment = \"s.frag\"\n");
   EXPECT_NE(e.find("resolves outside the suite folder"), std::string::npos) << e;
+}
+
+TEST_F(SuiteShader, DefinesMergeOverTheDefaultsByNameAndReachBothStages) {
+  const std::string text =
+      "[defaults.shader]\nvertex = \"s.vert\"\nfragment = \"s.frag\"\ninclude = [\"inc\"]\n"
+      "defines = { LIGHT_COUNT = \"2\", TONE = \"cool\" }\n"
+      "[[case]]\nname = \"c\"\nmodel = \"sphere\"\nlighting = { model = \"gooch\" }\n"
+      "[case.shader]\ndefines = { TONE = \"warm\", BARE = \"\" }\n"
+      "[[case]]\nname = \"d\"\nmodel = \"sphere\"\nlighting = { model = \"gooch\" }\n";
+  const Suite s = parse_suite(text, dir_ / "suite.toml");
+  ASSERT_EQ(s.cases.size(), 2u);
+  const scene::ShaderDefines merged{{"BARE", ""}, {"LIGHT_COUNT", "2"}, {"TONE", "warm"}};
+  EXPECT_EQ(s.cases[0].shader->defines, merged);
+  EXPECT_EQ(s.cases[1].shader->defines, (scene::ShaderDefines{{"LIGHT_COUNT", "2"}, {"TONE", "cool"}}));
+  for (const scene::UserShaderSource* src : {&s.cases[0].shader->vertex_source, &s.cases[0].shader->fragment_source}) {
+    EXPECT_NE(src->text.find("#version 330 core\n#define BARE\n#define LIGHT_COUNT 2\n#define TONE warm\n#line "),
+              std::string::npos)
+        << src->text;
+  }
+  // The report's parameters show them as the suite wrote them.
+  const auto d = s.cases[0].describe();
+  EXPECT_EQ(d.at("shader.defines.TONE"), "\"warm\"");
+  EXPECT_EQ(d.at("shader.defines.BARE"), "\"\"");
+  EXPECT_EQ(s.cases[1].describe().count("shader.defines.BARE"), 0u);
+}
+
+// What feed_fields() gives the case hash, as bytes.
+struct ByteSink {
+  std::string bytes_fed;
+  void bytes(const void* data, std::size_t size) { bytes_fed.append(static_cast<const char*>(data), size); }
+};
+
+TEST_F(SuiteShader, DefinesArePartOfWhatTheCaseHashReads) {
+  const auto fed = [&](const std::string& defines) {
+    ByteSink sink;
+    feed_fields(sink, parse(table_ + defines).cases[0]);
+    return sink.bytes_fed;
+  };
+  const std::string a = fed("defines = { N = \"1\" }\n");
+  EXPECT_EQ(a, fed("defines = { N = \"1\" }\n"));
+  EXPECT_NE(a, fed("defines = { N = \"2\" }\n"));
+  EXPECT_NE(a, fed("defines = { M = \"1\" }\n"));
+  EXPECT_NE(a, fed(""));
+}
+
+TEST_F(SuiteShader, ABadDefineNameIsAnErrorAtItsKey) {
+  // Line 11 of the suite; `defines = { ` is 12 columns wide.
+  std::string e = error_of(table_ + "defines = { GL_X = \"1\" }\n");
+  EXPECT_NE(e.find("suite.toml:11:13: case 'c': shader: defines: 'GL_X': names starting with GL_ are reserved"),
+            std::string::npos)
+      << e;
+  e = error_of(table_ + "defines = { OK = \"1\", \"2D\" = \"\" }\n");
+  EXPECT_NE(e.find("suite.toml:11:23: case 'c': shader: defines: '2D' is not a macro name"), std::string::npos) << e;
+  e = error_of(table_ + "defines = { A__B = \"1\" }\n");
+  EXPECT_NE(e.find("suite.toml:11:13: case 'c': shader: defines: 'A__B': names holding \"__\" are reserved"),
+            std::string::npos)
+      << e;
+  // In the defaults too.
+  const std::string text = "[defaults.shader]\ndefines = { __X = \"\" }\n[[case]]\nname = \"c\"\nmodel = \"sphere\"\n";
+  try {
+    parse_suite(text, dir_ / "suite.toml");
+    ADD_FAILURE() << "parsed";
+  } catch (const Error& err) {
+    EXPECT_EQ(err.code(), ExitCode::input);
+    EXPECT_NE(std::string(err.what()).find("suite.toml:2:13: defaults (for case 'c'): shader: defines: '__X'"), std::string::npos)
+        << err.what();
+  }
+}
+
+TEST_F(SuiteShader, ADefineValueWithANewlineOrOfAnotherTypeIsAnErrorAtTheValue) {
+  std::string e = error_of(table_ + "defines = { A = \"1\\n#define B 2\" }\n");
+  EXPECT_NE(e.find("suite.toml:11:17: case 'c': shader: defines: 'A': a value is the rest of one #define line: it "
+                   "may not hold a newline (byte 2)"),
+            std::string::npos)
+      << e;
+  e = error_of(table_ + "[case.shader.defines]\nA = \"\"\"\nx\ny\"\"\"\n");
+  EXPECT_NE(e.find("suite.toml:12:5: case 'c': shader: defines: 'A': a value is the rest of one #define line"),
+            std::string::npos)
+      << e;
+  e = error_of(table_ + "defines = { N = 3 }\n");
+  EXPECT_NE(e.find("suite.toml:11:17: case 'c': shader: defines: 'N': expected a string"), std::string::npos) << e;
+  e = error_of(table_ + "defines = [\"N\"]\n");
+  EXPECT_NE(e.find("suite.toml:11:11: case 'c': shader: defines: expected a table"), std::string::npos) << e;
 }
 
 TEST_F(SuiteShader, CasesWithoutAShaderHashAsBefore) {
