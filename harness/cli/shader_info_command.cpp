@@ -3,7 +3,9 @@
 // prints what the linked program declares, so that a suite's bindings can
 // be written without guessing: the active attributes, every active uniform
 // by the full name GL gives it (struct members and array elements), with
-// types and array sizes, and the fragment outputs.
+// types and array sizes, and the fragment outputs. `-D NAME[=VALUE]` picks a
+// variant as a compiler's -D does: the defines are written after #version as
+// a case's `defines` are, and the interface listed is that variant's.
 
 #include <cctype>
 #include <cstdio>
@@ -28,8 +30,35 @@ struct ShaderInfoOptions {
   std::vector<std::string> files;
   std::string vertex, fragment;
   std::vector<std::string> include_dirs;
+  std::vector<std::string> defines;
   bool json = false;
 };
+
+// `-D NAME` (NAME is 1, as a C compiler has it), `-D NAME=` (empty) and
+// `-D NAME=VALUE`, checked as a suite's defines are; a later -D of a name wins.
+scene::ShaderDefines parse_defines(const std::vector<std::string>& args) {
+  scene::ShaderDefines out;
+  for (const std::string& a : args) {
+    const auto eq = a.find('=');
+    const std::string name = a.substr(0, eq), value = eq == std::string::npos ? "1" : a.substr(eq + 1);
+    std::string problem = scene::define_name_problem(name);
+    if (problem.empty()) problem = scene::define_value_problem(value);
+    if (!problem.empty()) throw Error(ExitCode::usage, "-D " + a + ": " + problem);
+    out[name] = value;
+  }
+  return out;
+}
+
+// The defines as a suite's `defines = { ... }` writes them.
+std::string toml_defines(const scene::ShaderDefines& defines) {
+  std::string s;
+  for (const auto& [name, value] : defines) {
+    std::string quoted;
+    for (char c : value) quoted += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+    s += (s.empty() ? "" : ", ") + name + " = \"" + quoted + "\"";
+  }
+  return "{ " + s + " }";
+}
 
 // The stage a file's name says: .vert/.vs/.vsh/.vertex, .frag/.fs/.fsh/.fragment.
 std::string stage_of(const fs::path& file) {
@@ -70,6 +99,9 @@ Run add_shader_info_command(CLI::App& app) {
   app.add_option("--include,-I", o->include_dirs,
                  "a folder #include <file> and #pragma include search (in order; \"file\" looks beside the "
                  "including file first)");
+  app.add_option("-D,--define", o->defines,
+                 "NAME[=VALUE]: a #define written after each stage's #version, as a case's shader.defines is "
+                 "(NAME alone is 1, NAME= is empty); the interface listed is that variant's");
   app.add_flag("--json", o->json, "print JSON instead of text");
   return [o]() {
     std::string vertex = o->vertex, fragment = o->fragment;
@@ -88,8 +120,9 @@ Run add_shader_info_command(CLI::App& app) {
     scene::IncludeOptions include;
     for (const std::string& d : o->include_dirs) include.include_dirs.push_back(fs::absolute(d).lexically_normal());
     include.display_root = fs::current_path();
-    const scene::UserShaderSource vs = scene::compose_user_shader(vertex, include);
-    const scene::UserShaderSource fs_ = scene::compose_user_shader(fragment, include);
+    const scene::ShaderDefines defines = parse_defines(o->defines);
+    const scene::UserShaderSource vs = scene::compose_user_shader(vertex, include, defines);
+    const scene::UserShaderSource fs_ = scene::compose_user_shader(fragment, include, defines);
     auto ctx = gl::create_context(o->context);
     const render::Program program = render::link_user_program(vs, fs_, "", "", "");
     const render::ProgramInterface in = render::program_interface(program.id());
@@ -97,6 +130,7 @@ Run add_shader_info_command(CLI::App& app) {
       nlohmann::json j;
       j["vertex"] = {{"files", vs.files}, {"version", vs.version}};
       j["fragment"] = {{"files", fs_.files}, {"version", fs_.version}};
+      j["defines"] = defines;
       for (const char* key : {"attributes", "uniforms", "outputs"}) j[key] = nlohmann::json::array();
       for (const auto& v : in.attributes) j["attributes"].push_back(to_json(v));
       for (const auto& v : in.uniforms) {
@@ -117,6 +151,9 @@ Run add_shader_info_command(CLI::App& app) {
     };
     std::printf("vertex    #version %d: %s\n", vs.version, files(vs).c_str());
     std::printf("fragment  #version %d: %s\n", fs_.version, files(fs_).c_str());
+    for (const auto& [name, value] : defines) {
+      std::printf("defines   #define %s%s%s\n", name.c_str(), value.empty() ? "" : " ", value.c_str());
+    }
     std::printf("\nactive attributes (%zu):\n", in.attributes.size());
     for (const auto& v : in.attributes) std::printf("  location %-3d %s\n", v.location, v.describe().c_str());
     std::printf("\nactive uniforms (%zu):\n", in.uniforms.size());
@@ -148,6 +185,7 @@ Run add_shader_info_command(CLI::App& app) {
       for (const std::string& d : o->include_dirs) dirs += (dirs.empty() ? "\"" : ", \"") + d + "\"";
       std::printf("include = [%s]\n", dirs.c_str());
     }
+    if (!defines.empty()) std::printf("defines = %s\n", toml_defines(defines).c_str());
     std::printf("attributes = { position = \"%s\", normal = \"%s\" }\n", (guess("pos") != "?" ? guess("pos") : guess("vert")).c_str(), guess("norm").c_str());
     if (!in.outputs.empty()) std::printf("output = \"%s\"\n", in.outputs[0].name.c_str());
     std::printf("[case.shader.uniforms]  # each: a constant, \"lighting.<field>\" or a built-in quantity\n");
