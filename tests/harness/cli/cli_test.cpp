@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/core/error.h"
+#include "harness/image_io/image_io.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/slurp.h"
 
@@ -146,6 +147,48 @@ TEST(GlCli, ShaderInfoOfABrokenShaderNamesTheFileAndLine) {
 }
 
 
+// One file, two variants: -D picks the variant whose interface is listed.
+TEST(GlCli, ShaderInfoListsTheInterfaceOfTheVariantItsDefinesPick) {
+  const std::string dir = std::string(GOOCH_SOURCE_DIR_FALLBACK) + "/references/user-shaders/shaders/variants/";
+  const std::string files = "shader-info " + dir + "material.vert " + dir + "material.frag";
+  const auto uniforms = [&](const std::string& defines) {
+    const Result r = run_gooch(files + " --json " + defines);
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::map<std::string, int> sizes;
+    if (r.code != 0) return sizes;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    for (const auto& u : j["uniforms"]) {
+      sizes[u["name"].get<std::string>()] = u["array_size"].get<int>();
+    }
+    return sizes;
+  };
+  const auto phong = uniforms("-D LIGHT_COUNT=1");
+  EXPECT_EQ(phong.count("ambientStrength"), 1u);
+  EXPECT_EQ(phong.count("coolBlue"), 0u);
+  const auto gooch = uniforms("-DLIGHT_COUNT=3 -D COOL_TO_WARM");
+  EXPECT_EQ(gooch.count("ambientStrength"), 0u);
+  EXPECT_EQ(gooch.count("coolBlue"), 1u);
+  EXPECT_EQ(gooch.count("warmMix"), 1u);
+  EXPECT_EQ(gooch.at("lightDirections[0]"), 3);
+  // The text names the defines and writes them into the table to fill in.
+  const Result text = run_gooch(files + " -D LIGHT_COUNT=2 -D COOL_TO_WARM=");
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("defines   #define COOL_TO_WARM\ndefines   #define LIGHT_COUNT 2\n"), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("defines = { COOL_TO_WARM = \"\", LIGHT_COUNT = \"2\" }\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("\"lightDirections[1]\" = \"?\"  # vec3"), std::string::npos) << text.out;
+  // Without the define the file's own #error stops it, named at its line.
+  const Result none = run_gooch(files);
+  EXPECT_EQ(none.code, int(ExitCode::input)) << none.err;
+  EXPECT_NE(none.err.find("material.vert:6("), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("the engine sets LIGHT_COUNT"), std::string::npos) << none.err;
+  // A name the suite would refuse is a usage error.
+  const Result bad = run_gooch(files + " -D GL_ARB_x");
+  EXPECT_EQ(bad.code, int(ExitCode::usage)) << bad.err;
+  EXPECT_NE(bad.err.find("-D GL_ARB_x: 'GL_ARB_x': names starting with GL_ are reserved"), std::string::npos)
+      << bad.err;
+}
+
 // A copy of references/user-shaders to change: its suite, shaders and references.
 class GlUserShaderCheck : public ::testing::Test {
  protected:
@@ -260,6 +303,72 @@ TEST_F(GlUserShaderCheck, ChangingAnIncludedFileRendersTheCaseAgain) {
   EXPECT_NE(r.out.find("SAME  user-shaders/eye-directional"), std::string::npos) << r.out;
 }
 
+
+// The sample suite's two variants of one file (references/user-shaders,
+// variant-phong and variant-cool-to-warm): each passes against the truth of
+// the model it computes, and the two differ where the models do. The light
+// is perpendicular to the gaze, so half of the sphere's disc (67% of the
+// image) is turned from it: there Phong gives ka*kd, blue 0.1*0.30 = 0.03,
+// and eq. 3 at least the blend at the terminator, blue (k_cool + k_warm)/2 =
+// ((0.4 + 0.2*0.30) + 0.6*0.30)/2 = 0.32. More than a quarter of the image
+// (a third less its rim) is bluer by over 0.25.
+TEST_F(GlUserShaderCheck, TheTwoVariantsOfOneFileRenderDifferentlyAndEachMatchesItsTruth) {
+  Result r = check("--against truth --case 'variant-*'");
+  EXPECT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("PASS  user-shaders/variant-phong"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("PASS  user-shaders/variant-cool-to-warm"), std::string::npos) << r.out;
+  r = run_gooch("render " + (dir_ / "suite").string() + " --case 'variant-*' --out " + (dir_ / "render").string());
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const ImageF phong = read_image((dir_ / "render" / "variant-phong.png").string());
+  const ImageF cool_warm = read_image((dir_ / "render" / "variant-cool-to-warm.png").string());
+  ASSERT_EQ(phong.width, cool_warm.width);
+  ASSERT_EQ(phong.height, cool_warm.height);
+  std::size_t bluer = 0;
+  for (int y = 0; y < phong.height; ++y) {
+    for (int x = 0; x < phong.width; ++x) bluer += cool_warm.at(x, y, 2) - phong.at(x, y, 2) > 0.25f;
+  }
+  EXPECT_GT(double(bluer), 0.25 * double(phong.width) * double(phong.height));
+}
+
+TEST_F(GlUserShaderCheck, ABadDefineNameOrANewlineInAValueIsExitSixAtItsPosition) {
+  const std::string defines = "defines = { LIGHT_COUNT = \"1\", COOL_TO_WARM = \"\" }";
+  const int line = line_of(defines);
+  replace("suite.toml", defines, "defines = { LIGHT_COUNT = \"1\", __COOL_TO_WARM = \"\" }");
+  Result r = check();
+  EXPECT_EQ(r.code, int(ExitCode::input)) << r.err;
+  EXPECT_NE(r.err.find("suite.toml:" + std::to_string(line) + ":32: case 'variant-cool-to-warm': shader: defines: "
+                       "'__COOL_TO_WARM': names holding \"__\" are reserved"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(rendered_anything());
+  replace("suite.toml", "__COOL_TO_WARM = \"\"", "COOL_TO_WARM = \"1\\n#undef LIGHT_COUNT\"");
+  r = check();
+  EXPECT_EQ(r.code, int(ExitCode::input)) << r.err;
+  EXPECT_NE(r.err.find("suite.toml:" + std::to_string(line) + ":47: case 'variant-cool-to-warm': shader: defines: "
+                       "'COOL_TO_WARM': a value is the rest of one #define line: it may not hold a newline"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(rendered_anything());
+}
+
+TEST_F(GlUserShaderCheck, ChangingADefineRendersOnlyThatCaseAgain) {
+  Result r = check("--incremental");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  r = check("--incremental");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  for (const char* c : {"variant-phong", "variant-cool-to-warm", "eye-directional"}) {
+    EXPECT_NE(r.out.find(std::string("SAME  user-shaders/") + c), std::string::npos) << c << "\n" << r.out;
+  }
+  // COOL_TO_WARM gets a value: the same variant (#ifdef), other text, so the case renders again and passes.
+  replace("suite.toml", "COOL_TO_WARM = \"\"", "COOL_TO_WARM = \"1\"");
+  r = check("--incremental");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("PASS  user-shaders/variant-cool-to-warm"), std::string::npos) << r.out;
+  for (const char* c : {"variant-phong", "world-point-lights", "eye-directional", "gouraud-per-vertex",
+                        "part-eye-edges"}) {
+    EXPECT_NE(r.out.find(std::string("SAME  user-shaders/") + c), std::string::npos) << c << "\n" << r.out;
+  }
+}
 
 // The deliberately wrong variants of the engine-style shaders
 // (tests/regression/user-shaders-wrong) each fail against the truth, and the
