@@ -317,6 +317,11 @@ TEST_F(GlUserShaderCheck, TheTwoVariantsOfOneFileRenderDifferentlyAndEachMatches
   EXPECT_EQ(r.code, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("PASS  user-shaders/variant-phong"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("PASS  user-shaders/variant-cool-to-warm"), std::string::npos) << r.out;
+  // The report's parameters table says which variant each case ran.
+  const std::string html = testing::slurp(dir_ / "out" / "index.html");
+  for (const char* row : {"shader.defines.COOL_TO_WARM", "shader.defines.LIGHT_COUNT", "&quot;1&quot;"}) {
+    EXPECT_NE(html.find(row), std::string::npos) << row;
+  }
   r = run_gooch("render " + (dir_ / "suite").string() + " --case 'variant-*' --out " + (dir_ / "render").string());
   ASSERT_EQ(r.code, 0) << r.err << r.out;
   const ImageF phong = read_image((dir_ / "render" / "variant-phong.png").string());
