@@ -370,7 +370,7 @@ TEST_F(GlUserShaderCheck, ChangingADefineRendersOnlyThatCaseAgain) {
   ASSERT_EQ(r.code, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("PASS  user-shaders/variant-cool-to-warm"), std::string::npos) << r.out;
   for (const char* c : {"variant-phong", "world-point-lights", "eye-directional", "gouraud-per-vertex",
-                        "part-eye-edges"}) {
+                        "additive-highlight", "part-eye-edges"}) {
     EXPECT_NE(r.out.find(std::string("SAME  user-shaders/") + c), std::string::npos) << c << "\n" << r.out;
   }
 }
