@@ -19,6 +19,7 @@
 #include "harness/core/error.h"
 #include "harness/core/files.h"
 #include "models/ply_reader.h"
+#include "models/stl_reader.h"
 
 namespace gooch::models {
 
@@ -482,8 +483,17 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
   ImportReport r;
   bool all_have_normals = true;
   Mesh mesh;
+  std::string lower_extension = extension;
+  for (char& c : lower_extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const bool stl_file = lower_extension == ".stl";
   std::optional<PlyTriangles> ply;
   if (!options.assimp_only && ply_file) ply = read_ply_triangles(*bytes, name, options.max_triangles, options.max_vertices);
+  // A binary STL by gooch's reader unless its facet normals are asked for
+  // (the reader drops them).
+  std::optional<Mesh> stl;
+  if (!options.assimp_only && stl_file && options.normals != NormalsPolicy::file) {
+    stl = read_binary_stl(*bytes, name, options.max_triangles, options.max_vertices);
+  }
   if (ply) {
     // The cap on vertices, counted as assimp's would be (used, duplicates joined).
     if (ply->mesh.positions.size() > options.max_vertices) {
@@ -497,6 +507,15 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
     all_have_normals = ply->has_normals;
     if (!all_have_normals) mesh.normals.assign(mesh.positions.size(), glm::vec3(0.0f));
     r.read_by_assimp = false;
+    r.reader = "gooch's binary PLY reader";
+    r.source_meshes = 1;
+  } else if (stl) {
+    mesh = std::move(*stl);
+    stl.reset();
+    all_have_normals = false;
+    mesh.normals.assign(mesh.positions.size(), glm::vec3(0.0f));
+    r.read_by_assimp = false;
+    r.reader = "gooch's binary STL reader";
     r.source_meshes = 1;
   } else {
     if (ply_file) {
@@ -515,13 +534,10 @@ Mesh import_mesh(const std::filesystem::path& file, const ImportOptions& options
   if (mesh.indices.empty()) {
     throw Error(ExitCode::input, name + ": every one of the file's triangles has zero area");
   }
-  std::string lower_extension = extension;
-  for (char& c : lower_extension) c = char(std::tolower(static_cast<unsigned char>(c)));
-  const bool stl_file = lower_extension == ".stl";
   if (options.normals == NormalsPolicy::generate) r.normals = NormalsSource::asked;
+  else if (stl_file && options.normals != NormalsPolicy::file) r.normals = NormalsSource::stl_facets;
   else if (!all_have_normals) r.normals = NormalsSource::none_in_file;
   else if (options.normals == NormalsPolicy::file) r.normals = per_face_normals(mesh) ? NormalsSource::file_asked : NormalsSource::file;
-  else if (stl_file) r.normals = NormalsSource::stl_facets;
   else if (per_face_normals(mesh)) r.normals = NormalsSource::per_face;
   else r.normals = NormalsSource::file;
   const bool generate = r.normals != NormalsSource::file && r.normals != NormalsSource::file_asked;

@@ -1,5 +1,6 @@
 #pragma once
-// Mesh files through assimp: OBJ, PLY, STL and glTF/GLB (any other format
+// Mesh files through assimp (binary PLY of triangles and binary STL through
+// gooch's own readers, models/ply_reader.h and models/stl_reader.h): OBJ, PLY, STL and glTF/GLB (any other format
 // assimp reads works too, but those four are the ones tested). The file's
 // meshes are flattened into one, node transforms applied, then validated,
 // cleaned (zero-area triangles dropped, duplicates welded), given
@@ -69,14 +70,15 @@ struct ImportOptions {
   // with less memory. Above them: ExitCode::unsupported.
   std::size_t max_triangles = kMaxMeshTriangles;
   std::size_t max_vertices = kMaxMeshVertices;
-  // Binary triangle PLYs are read by models/ply_reader.h, not assimp (the
-  // same mesh, bit for bit; the import of a 5.1M-triangle file 4-10x
+  // Binary triangle PLYs are read by models/ply_reader.h and binary STLs by
+  // models/stl_reader.h, not assimp (the same mesh, bit for bit, far
   // faster); true sends every file through assimp (the tests compare them).
   bool assimp_only = false;
 };
 
 struct ImportReport {
-  bool read_by_assimp = true;  // false: models/ply_reader.h read it
+  bool read_by_assimp = true;  // false: models/ply_reader.h or models/stl_reader.h read it
+  std::string reader = "assimp";  // or "gooch's binary PLY reader", "gooch's binary STL reader"
   std::size_t source_meshes = 0;
   // The mesh as the reader gave it, before the clean-up (an STL: three
   // vertices a triangle, less those assimp joined with equal normals).

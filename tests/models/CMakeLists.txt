@@ -7,5 +7,6 @@ gooch_add_test_binary(models NO_GL NO_OIIO
     edge_extraction_test.cpp
     mesh_adjacency_test.cpp
     ply_reader_test.cpp
+    stl_reader_test.cpp
   LIBS gooch_models)
 target_compile_definitions(models_tests PRIVATE GOOCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
