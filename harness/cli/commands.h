@@ -54,6 +54,7 @@ Run add_truth_command(CLI::App& app);
 Run add_bench_command(CLI::App& app);
 Run add_compare_command(CLI::App& app);
 Run add_shader_info_command(CLI::App& app);
+Run add_mesh_info_command(CLI::App& app);
 
 // The exit-code table printed in --help's footer.
 std::string exit_code_help();

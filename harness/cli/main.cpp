@@ -76,6 +76,9 @@ int main(int argc, char** argv) {
   add(&cli::add_shader_info_command, "shader-info",
       "Compile your own vertex and fragment shaders (with their includes) and list their active attributes, "
       "uniforms and outputs, for a suite's bindings");
+  add(&cli::add_mesh_info_command, "mesh-info",
+      "Describe a mesh file as gooch imports it: triangles, vertices before and after the weld, edges, closed or "
+      "open, winding, bounds, the normals used and why, warnings, import time");
   add(&cli::add_sample_command, "sample", "Render the sample scene (a Lambert sphere) to an image");
 
   try {

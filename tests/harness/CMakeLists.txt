@@ -21,6 +21,7 @@ add_dependencies(harness_tests gooch)
 # on image files written by the tests; Gl* suites run gooch render/check.
 gooch_add_test_binary(cli GL
   SOURCES cli/compare_command_test.cpp cli/check_images_test.cpp cli/baselines_test.cpp cli/bless_from_test.cpp
+          cli/mesh_info_test.cpp
   LIBS gooch_image_io gooch_compare gooch_accept nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>" GOOCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests gooch)
