@@ -36,6 +36,7 @@ endfunction()
 
 gooch_add_fuzzer(fuzz_suite_parser suite_parser_fuzzer.cpp gooch_suite)
 gooch_add_fuzzer(fuzz_mesh_import mesh_import_fuzzer.cpp gooch_models)
+gooch_add_fuzzer(fuzz_stl_reader stl_reader_fuzzer.cpp gooch_models)
 gooch_add_fuzzer(fuzz_image_read image_read_fuzzer.cpp gooch_image_io)
 
 # Smoke runs: 15 s each on the seed corpus, with a fixed seed so that CI
@@ -51,7 +52,7 @@ gooch_add_fuzzer(fuzz_image_read image_read_fuzzer.cpp gooch_image_io)
 # image targets: LeakSanitizer finds leaks inside assimp and OpenImageIO on
 # malformed files, and telling them from ours needs whole stacks (slow
 # unwinding, ~100x fewer runs); lsan.supp has the suppressions for long runs.
-foreach(run suite_parser:suite:1 mesh_import:mesh_obj,mesh_ply,mesh_stl:0 image_read:image:0)
+foreach(run suite_parser:suite:1 mesh_import:mesh_obj,mesh_ply,mesh_stl:0 stl_reader:mesh_stl:1 image_read:image:0)
   string(REPLACE ":" ";" parts ${run})
   list(GET parts 0 target)
   list(GET parts 1 corpora)

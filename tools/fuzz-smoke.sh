@@ -6,5 +6,5 @@ set -eu
 cd "$(dirname "$0")/.."
 CC=clang-14 CXX=clang++-14 cmake -S . -B build/fuzz -DGOOCH_BUILD_FUZZERS=ON -DGOOCH_BUILD_TESTS=OFF \
   -DGOOCH_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
-cmake --build build/fuzz --target fuzz_suite_parser fuzz_mesh_import fuzz_image_read -j"${JOBS:-2}"
+cmake --build build/fuzz --target fuzz_suite_parser fuzz_mesh_import fuzz_stl_reader fuzz_image_read -j"${JOBS:-2}"
 ctest --test-dir build/fuzz -L fuzz --output-on-failure
