@@ -6,8 +6,7 @@
 // Why by hand (the charter prefers libraries): the format is a fixed-size
 // record copy, and Debian 12's assimp 5.2 made it slow and large: one vertex
 // and one normal per corner, then aiProcess_JoinIdenticalVertices over
-// them (the import stage of a 5.1M-triangle STL took 10-34 s and peaked at
-// 10.9 GB resident; README, "CAD-sized meshes"). Debian's libadmesh reads
+// them (measured against this reader in docs/mesh-import.md). Debian's libadmesh reads
 // only from a path through stdio (not the checked bytes of
 // harness/core/files.h) into its own facet structures, a second copy of the
 // mesh. The facet normals are not read: an STL's normals carry no smoothing
