@@ -206,17 +206,19 @@ HalfEdgeBuckets sort_half_edges(std::span<const std::array<std::uint32_t, 3>> fa
     }
   }
   // Inside a bucket (about six entries) an insertion sort by (upper, h).
+  // Indices, not pointers: with no faces, entries is empty and its data() may
+  // be null, where even lo + 1 is undefined.
+  std::vector<std::uint64_t>& e = out.entries;
   for (std::size_t v = 0; v < vertex_count; ++v) {
-    std::uint64_t* const lo = out.entries.data() + out.begin[v];
-    std::uint64_t* const hi = out.entries.data() + out.begin[v + 1];
-    for (std::uint64_t* i = lo + 1; i < hi; ++i) {
-      const std::uint64_t x = *i;
-      std::uint64_t* j = i;
-      for (; j > lo && *(j - 1) > x; --j) *j = *(j - 1);
-      *j = x;
+    const std::size_t lo = out.begin[v], hi = out.begin[v + 1];
+    for (std::size_t i = lo + 1; i < hi; ++i) {
+      const std::uint64_t x = e[i];
+      std::size_t j = i;
+      for (; j > lo && e[j - 1] > x; --j) e[j] = e[j - 1];
+      e[j] = x;
     }
-    for (std::uint64_t* i = lo; i < hi; ++i) {
-      if (i == lo || (*i >> 32) != (*(i - 1) >> 32)) ++out.edge_count;
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (i == lo || (e[i] >> 32) != (e[i - 1] >> 32)) ++out.edge_count;
     }
   }
   return out;

@@ -296,5 +296,16 @@ TEST(GroupEdges, VisitsEdgesByVertexWithTheirHalfEdgesInFaceOrder) {
   EXPECT_EQ(seen, expected);
 }
 
+// Vertices but no faces (a mesh whose every face was dropped): the buckets are
+// all empty and the edge list is empty. Under UBSan this is the input that
+// found pointer arithmetic on the empty entries vector's null data().
+TEST(GroupEdges, VerticesWithoutFacesHaveNoEdges) {
+  const HalfEdgeBuckets b = sort_half_edges({}, 6);
+  EXPECT_EQ(b.edge_count, 0u);
+  EXPECT_TRUE(b.entries.empty());
+  EXPECT_EQ(b.begin, std::vector<std::uint32_t>(7, 0));
+  EXPECT_EQ(group_edges_in_face_order({}, 6).size(), 0u);
+}
+
 }  // namespace
 }  // namespace gooch::models
