@@ -4,7 +4,8 @@
 # OpenImageIO's start-up and context creation are paid once per binary rather
 # than once per test. Only entries that select tests are registered; the
 # CTest test tests.entries checks that each one selects at least one test
-# case, and that no suite of a unit entry is a GL one.
+# case, and that no suite of a unit entry is a GL one. An entry whose tests
+# all skipped exits 77 and shows as skipped (tests/support/run_outcome.h).
 #
 #   gooch_add_test_binary(<area> SOURCES ... [LIBS ...] [GL] [NO_GL] [NO_OIIO])
 #     GL: the binary has Gl* suites; links the GL test support (a shared
@@ -50,7 +51,7 @@ function(gooch_add_test_binary area)
   set(env "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache" "GOOCH_SOURCE_DIR=${GOOCH_ROOT}"
       "GOOCH_STRICT_UNIFORMS=1")
   add_test(NAME ${area}.unit COMMAND ${target} --gtest_filter=-Gl*)
-  set_tests_properties(${area}.unit PROPERTIES LABELS unit ENVIRONMENT "${env}")
+  set_tests_properties(${area}.unit PROPERTIES LABELS unit ENVIRONMENT "${env}" SKIP_RETURN_CODE 77)
   set_property(GLOBAL APPEND PROPERTY GOOCH_TEST_ENTRIES "$<TARGET_FILE:${target}>|-Gl*|unit|${area}.unit")
   if(T_GL)
     add_test(NAME ${area}.gl COMMAND ${target} --gtest_filter=Gl*)

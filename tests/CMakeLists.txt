@@ -32,7 +32,13 @@ add_test(NAME tests.entries-detects-an-empty-entry
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_entries.cmake)
 set_tests_properties(tests.entries-detects-an-empty-entry PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "compare.gl \\(made up: selects nothing\\) runs no test case")
-# The test support itself: the shared main's rule that a run selecting no
-# test case fails (tests/support/empty_run.h), tested as a function, so that
-# no CTest entry has to run a binary with a filter that selects nothing.
-gooch_add_test_binary(support NO_GL NO_OIIO SOURCES support/empty_run_test.cpp)
+# The test support itself: the shared main's rules (tests/support/run_outcome.h)
+# as a function, and the main itself, run on a probe binary under filters
+# that hit each rule (support.main).
+gooch_add_test_binary(support NO_GL NO_OIIO SOURCES support/run_outcome_test.cpp)
+add_executable(main_probe support/main_probe_test.cpp)
+gooch_target_defaults(main_probe)
+target_link_libraries(main_probe PRIVATE gooch_test_main)
+add_test(NAME support.main COMMAND ${CMAKE_COMMAND} -DPROBE=$<TARGET_FILE:main_probe>
+                                   -P ${CMAKE_CURRENT_SOURCE_DIR}/support/main_probe.cmake)
+set_tests_properties(support.main PROPERTIES LABELS unit)

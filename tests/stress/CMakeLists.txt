@@ -6,7 +6,7 @@ target_link_libraries(stress_tests PRIVATE gooch_test_main gooch_test_gl gooch_s
 set(env "MESA_SHADER_CACHE_DIR=${PROJECT_BINARY_DIR}/mesa-shader-cache" "GOOCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     "GOOCH_STRICT_UNIFORMS=1")
 add_test(NAME stress.unit COMMAND stress_tests --gtest_filter=-Gl*)
-set_tests_properties(stress.unit PROPERTIES LABELS "stress;unit" ENVIRONMENT "${env}")
+set_tests_properties(stress.unit PROPERTIES LABELS "stress;unit" ENVIRONMENT "${env}" SKIP_RETURN_CODE 77)
 add_test(NAME stress.gl COMMAND stress_tests --gtest_filter=Gl*)
 set_tests_properties(stress.gl PROPERTIES LABELS "stress;gl" ENVIRONMENT "${env}" SKIP_RETURN_CODE 77)
 set_property(GLOBAL APPEND PROPERTY GOOCH_TEST_ENTRIES "$<TARGET_FILE:stress_tests>|-Gl*|unit|stress.unit"

@@ -1,6 +1,5 @@
 #include "tests/support/gl_test.h"
 
-#include <cstdlib>
 #include <map>
 #include <memory>
 
@@ -8,11 +7,6 @@
 #include "harness/gl/gl.h"
 
 namespace gooch::testing {
-
-bool running_in_ci() {
-  const char* ci = std::getenv("CI");
-  return ci && std::string(ci) != "" && std::string(ci) != "0" && std::string(ci) != "false";
-}
 
 gl::Context* shared_context(const std::string& backend, std::string* why) {
   struct Entry {

@@ -13,6 +13,7 @@
 
 #include "harness/gl/context.h"
 #include "harness/gl/gl_object.h"
+#include "tests/support/gl_suite.h"
 
 namespace gooch::testing {
 
@@ -20,8 +21,6 @@ namespace gooch::testing {
 // "egl-surfaceless", "osmesa"), made current; nullptr (with `why` set) if it
 // cannot be created. Debug contexts: KHR_debug messages are collected.
 gl::Context* shared_context(const std::string& backend, std::string* why);
-
-bool running_in_ci();
 
 // What GL did between construction and finish(), as GL itself counts it, so
 // a test of a pass can fail when the pass silently draws nothing:

@@ -126,7 +126,12 @@ TEST_F(GlBaselinesCli, TheTestHooksAreHiddenFromHelp) {
 // eglInitialize; the process must not die with it.
 TEST_F(GlBaselinesCli, ADriverThatCrashesMakingTheContextIsNoContextNamingIt) {
   Result r = gooch("info", "GALLIUM_DRIVER=zink");
-  if (r.code == 0) GTEST_SKIP() << "zink made a context here (a Vulkan device exists): nothing crashes to test";
+  if (r.code == 0) {
+    // A Vulkan device exists here, so zink made a context: then it must be
+    // zink's, the variable honoured rather than ignored.
+    EXPECT_NE(r.out.find("zink"), std::string::npos) << r.out;
+    return;
+  }
   EXPECT_EQ(r.code, int(ExitCode::no_context)) << r.out << r.err;
   EXPECT_NE(r.err.find("GALLIUM_DRIVER=zink"), std::string::npos) << r.err;
   write_suite();

@@ -1,0 +1,35 @@
+# cmake -DPROBE=<main_probe binary> -P main_probe.cmake
+# Runs the shared test main (tests/support/test_main.cpp) under filters that
+# hit each of its rules and checks the exit status and message of each run,
+# with CI set and unset as each case needs (tests/support/run_outcome.h).
+cmake_minimum_required(VERSION 3.25)
+set(failures "")
+function(expect ci filter code pattern)
+  if(ci)
+    set(env CI=true)
+  else()
+    set(env --unset=CI)
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env ${env} ${PROBE} --gtest_filter=${filter}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  if(NOT rc STREQUAL "${code}")
+    set(failures "${failures}\n  CI=${ci} --gtest_filter=${filter}: exit ${rc}, expected ${code}\n${out}${err}" PARENT_SCOPE)
+  elseif(NOT "${out}${err}" MATCHES "${pattern}")
+    set(failures "${failures}\n  CI=${ci} --gtest_filter=${filter}: no /${pattern}/ in\n${out}${err}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+expect(OFF Probe.Passes 0 "PASSED")
+expect(OFF Probe.Skips 77 "all 1 selected test\\(s\\) skipped")
+expect(OFF Probe.Passes:Probe.Skips 0 "PASSED")
+expect(OFF Probe.Fails 1 "failed on purpose")
+expect(OFF Probe.Fails:Probe.Skips 1 "failed on purpose")
+expect(OFF Absent.Case 1 "the filter 'Absent.Case' selects no test case")
+expect(OFF GlProbe.Skips 77 "all 1 selected test\\(s\\) skipped")
+expect(ON GlProbe.Skips 1 "CI=true and 1 GL test\\(s\\) skipped; in CI every GL test must run:\n  GlProbe.Skips")
+expect(ON GlProbe.Skips:Probe.Passes 1 "GlProbe.Skips")
+expect(ON Probe.Skips 77 "all 1 selected test\\(s\\) skipped")
+if(failures)
+  message(FATAL_ERROR "the shared test main broke a rule:${failures}")
+endif()
+message(STATUS "the shared test main: empty run 1, all skipped 77, GL skip under CI 1, failures kept")
