@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -67,6 +68,11 @@ Run add_info_command(CLI::App& app) {
                   i.gl_version.c_str(), i.gl_renderer.c_str(), i.gl_vendor.c_str(), i.glsl_version.c_str());
       std::printf("GL_MAX_SAMPLES  %d\nmax texture     %d\n", i.max_samples, i.max_texture_size);
       std::printf("renderer key    %s\n", key.text().c_str());
+      if (const char* caps = std::getenv("GALLIUM_OVERRIDE_CPU_CAPS"); caps && *caps) {
+        // No GL query reports the CPU features llvmpipe compiled for.
+        std::printf("CPU caps        GALLIUM_OVERRIDE_CPU_CAPS=%s asked for; GL does not report them, so they are not "
+                    "in the key\n", caps);
+      }
       for (auto& [name, present] : used.items()) {
         std::printf("%-24s %s\n", name.c_str(), present.get<bool>() ? "yes" : "no");
       }

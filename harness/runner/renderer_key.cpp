@@ -1,10 +1,6 @@
 #include "harness/runner/renderer_key.h"
 
-#include <cstdlib>
-#include <fstream>
 #include <regex>
-#include <set>
-#include <sstream>
 
 #include "harness/core/files.h"
 #include "harness/core/paths.h"
@@ -34,26 +30,6 @@ std::string field_value(const std::string& s) {
   return out.empty() ? "unknown" : out;
 }
 
-// The best SIMD level of this CPU, as Mesa's override names the levels
-// (avx512 beyond them: LLVM uses it when the CPU has it).
-std::string native_caps() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  std::set<std::string> flags;
-  while (std::getline(in, line)) {
-    if (line.rfind("flags", 0) != 0 && line.rfind("Features", 0) != 0) continue;
-    std::istringstream words(line.substr(line.find(':') + 1));
-    for (std::string w; words >> w;) flags.insert(w);
-    break;
-  }
-  for (const auto& [flag, level] : std::vector<std::pair<std::string, std::string>>{
-           {"avx512f", "avx512"}, {"avx2", "avx2"}, {"avx", "avx"}, {"sse4_1", "sse4.1"}, {"ssse3", "ssse3"},
-           {"sse3", "sse3"},      {"sse2", "sse2"}, {"asimd", "neon"}, {"neon", "neon"}}) {
-    if (flags.count(flag)) return level;
-  }
-  return "native";
-}
-
 }  // namespace
 
 std::string RendererKey::text() const {
@@ -62,10 +38,7 @@ std::string RendererKey::text() const {
   return out;
 }
 
-RendererKey renderer_key(const gl::ContextInfo& info, const Getenv& getenv_fn) {
-  const auto env = [&](const char* name) -> const char* {
-    return getenv_fn ? getenv_fn(name) : std::getenv(name);
-  };
+RendererKey renderer_key(const gl::ContextInfo& info) {
   RendererKey key;
   const std::string renderer = info.gl_renderer.substr(0, info.gl_renderer.find('('));
   key.fields.emplace_back("renderer", field_value(renderer));
@@ -73,10 +46,6 @@ RendererKey renderer_key(const gl::ContextInfo& info, const Getenv& getenv_fn) {
     std::smatch m;
     static const std::regex bits(R"(([0-9]+) bits)");
     key.fields.emplace_back("bits", std::regex_search(info.gl_renderer, m, bits) ? m[1].str() : "unknown");
-    // Mesa 22's util_cpu_detect honours exactly these values and ignores others.
-    static const std::set<std::string> honoured = {"nosse", "sse", "sse2", "sse3", "ssse3", "sse4.1", "avx"};
-    const char* override_caps = env("GALLIUM_OVERRIDE_CPU_CAPS");
-    key.fields.emplace_back("caps", override_caps && honoured.count(override_caps) ? override_caps : native_caps());
   }
   std::smatch m;
   static const std::regex mesa(R"(Mesa ([0-9][0-9.]*))");

@@ -3,30 +3,32 @@
 // the rule that picks a case's baseline by it (docs/suite-format.md,
 // "Baselines per renderer").
 //
-// A key is fields joined by '-', most general first:
+// A key is fields joined by '-', most general first, each read from what
+// the driver reports (GL_RENDERER, GL_VERSION, GL_VENDOR), nothing from the
+// environment:
 //   renderer  GL_RENDERER before any '(' in lower case, runs of other
 //             characters as '_' ("llvmpipe", "softpipe", "nvidia_geforce_rtx_4090_pcie_sse2")
 //   bits      llvmpipe only: the vector width it compiled for, from
 //             GL_RENDERER ("llvmpipe (LLVM 15.0.6, 256 bits)" -> "256";
 //             LP_NATIVE_VECTOR_WIDTH and GALLIUM_OVERRIDE_CPU_CAPS change it)
-//   caps      llvmpipe only: the CPU features it compiled for: the value of
-//             GALLIUM_OVERRIDE_CPU_CAPS where Mesa honours it (nosse, sse,
-//             sse2, sse3, ssse3, sse4.1, avx), else the best the CPU has
-//             (avx512, avx2, avx, sse4.1, sse2); GL_RENDERER does not say it
 //   driver    "mesa22.3.6" from GL_VERSION, else the vendor's first word and
 //             the version after the GL version ("nvidia535.104.05")
-// e.g. "llvmpipe-256-avx512-mesa22.3.6", "llvmpipe-128-sse2-mesa22.3.6",
+// e.g. "llvmpipe-256-mesa22.3.6", "llvmpipe-128-mesa22.3.6",
 // "softpipe-mesa22.3.6". Field values hold only [a-z0-9._], so the key is
 // its own file name (file_stem keeps it as it is).
 //
+// The CPU features llvmpipe compiled for are not a field: no GL query
+// reports them, so GALLIUM_OVERRIDE_CPU_CAPS=sse2 and =sse4.1 make the same
+// key (llvmpipe-128-...) and are one renderer as far as baselines go (the
+// provenance files record the CPU's SIMD flags beside the key).
+//
 // A stored key matches the running one when its fields are the first fields
 // of the running key, whole fields only ("llvmpipe-128" matches
-// "llvmpipe-128-sse2-mesa22.3.6", "llvmpipe-12" matches nothing); among the
+// "llvmpipe-128-mesa22.3.6", "llvmpipe-12" matches nothing); among the
 // matching ones the longest (the exact key first) is the most specific. No
 // key (the default baseline) matches every renderer and comes last.
 
 #include <filesystem>
-#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -39,15 +41,13 @@
 namespace gooch::runner {
 
 struct RendererKey {
-  // (name, value), most general first: renderer, [bits, caps,] driver.
+  // (name, value), most general first: renderer, [bits,] driver.
   std::vector<std::pair<std::string, std::string>> fields;
   std::string text() const;  // the values joined by '-'
   bool operator==(const RendererKey&) const = default;
 };
 
-// Reads the environment through `getenv` (tests pass their own).
-using Getenv = std::function<const char*(const char*)>;
-RendererKey renderer_key(const gl::ContextInfo& info, const Getenv& getenv = nullptr);
+RendererKey renderer_key(const gl::ContextInfo& info);
 
 // A case's baseline: the file and the key it is kept for ("" for the default).
 struct Baseline {

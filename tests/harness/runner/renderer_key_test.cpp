@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <cstdlib>
 #include <map>
 
 #include "harness/core/paths.h"
@@ -23,46 +24,40 @@ gl::ContextInfo info(const std::string& renderer, const std::string& version, co
   return i;
 }
 
-Getenv env(std::map<std::string, std::string> vars) {
-  return [vars = std::move(vars)](const char* name) -> const char* {
-    const auto it = vars.find(name);
-    return it == vars.end() ? nullptr : it->second.c_str();
-  };
-}
-
 const gl::ContextInfo kLlvmpipe256 = info("llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6", "Mesa/X.org");
 const gl::ContextInfo kLlvmpipe128 = info("llvmpipe (LLVM 15.0.6, 128 bits)", "4.5 (Core Profile) Mesa 22.3.6", "Mesa/X.org");
 
-TEST(RendererKey, LlvmpipeNamesItsVectorWidthCapsAndDriver) {
-  const RendererKey k = renderer_key(kLlvmpipe128, env({{"GALLIUM_OVERRIDE_CPU_CAPS", "sse2"}}));
-  ASSERT_EQ(k.fields.size(), 4u);
+TEST(RendererKey, LlvmpipeNamesItsVectorWidthAndDriver) {
+  const RendererKey k = renderer_key(kLlvmpipe128);
+  ASSERT_EQ(k.fields.size(), 3u);
   EXPECT_EQ(k.fields[0], (std::pair<std::string, std::string>{"renderer", "llvmpipe"}));
   EXPECT_EQ(k.fields[1], (std::pair<std::string, std::string>{"bits", "128"}));
-  EXPECT_EQ(k.fields[2], (std::pair<std::string, std::string>{"caps", "sse2"}));
-  EXPECT_EQ(k.fields[3], (std::pair<std::string, std::string>{"driver", "mesa22.3.6"}));
-  EXPECT_EQ(k.text(), "llvmpipe-128-sse2-mesa22.3.6");
-  EXPECT_EQ(renderer_key(kLlvmpipe128, env({{"GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1"}})).text(),
-            "llvmpipe-128-sse4.1-mesa22.3.6");
+  EXPECT_EQ(k.fields[2], (std::pair<std::string, std::string>{"driver", "mesa22.3.6"}));
+  EXPECT_EQ(k.text(), "llvmpipe-128-mesa22.3.6");
+  EXPECT_EQ(renderer_key(kLlvmpipe256).text(), "llvmpipe-256-mesa22.3.6");
+  EXPECT_EQ(renderer_key(info("llvmpipe (LLVM 15.0.6)", "4.5 (Core Profile) Mesa 22.3.6", "Mesa/X.org")).text(),
+            "llvmpipe-unknown-mesa22.3.6");
   EXPECT_EQ(key_problem(k.text()), "");
 }
 
-TEST(RendererKey, ValuesMesaIgnoresLeaveTheCpusOwnCaps) {
-  const std::string native = renderer_key(kLlvmpipe256, env({})).fields[2].second;
-  EXPECT_FALSE(native.empty());
-  EXPECT_EQ(renderer_key(kLlvmpipe256, env({{"GALLIUM_OVERRIDE_CPU_CAPS", "bogus"}})).fields[2].second, native);
-  EXPECT_EQ(renderer_key(kLlvmpipe256, env({})).text(), "llvmpipe-256-" + native + "-mesa22.3.6");
+// The key is what the driver reports, nothing else: an environment that
+// asks for other CPU features does not enter it (GL cannot say whether
+// llvmpipe honoured it; tests/portability checks what it can observe).
+TEST(RendererKey, TheEnvironmentDoesNotEnterTheKey) {
+  const std::string before = renderer_key(kLlvmpipe256).text();
+  setenv("GALLIUM_OVERRIDE_CPU_CAPS", "sse2", 1);
+  const std::string with_caps = renderer_key(kLlvmpipe256).text();
+  unsetenv("GALLIUM_OVERRIDE_CPU_CAPS");
+  EXPECT_EQ(with_caps, before);
 }
 
 TEST(RendererKey, OtherRenderersHaveNoVectorFields) {
-  EXPECT_EQ(renderer_key(info("softpipe", "3.3 (Core Profile) Mesa 22.3.6", "Mesa/X.org"), env({})).text(),
+  EXPECT_EQ(renderer_key(info("softpipe", "3.3 (Core Profile) Mesa 22.3.6", "Mesa/X.org")).text(),
             "softpipe-mesa22.3.6");
-  EXPECT_EQ(renderer_key(info("NVIDIA GeForce RTX 4090/PCIe/SSE2", "4.6.0 NVIDIA 535.104.05", "NVIDIA Corporation"),
-                         env({}))
-                .text(),
+  EXPECT_EQ(renderer_key(info("NVIDIA GeForce RTX 4090/PCIe/SSE2", "4.6.0 NVIDIA 535.104.05", "NVIDIA Corporation")).text(),
             "nvidia_geforce_rtx_4090_pcie_sse2-nvidia535.104.05");
   EXPECT_EQ(renderer_key(info("AMD Radeon RX 6800 (radeonsi, navi21, LLVM 15.0.6, DRM 3.49)",
-                              "4.6 (Core Profile) Mesa 22.3.6", "AMD"),
-                         env({}))
+                              "4.6 (Core Profile) Mesa 22.3.6", "AMD"))
                 .text(),
             "amd_radeon_rx_6800-mesa22.3.6");
 }
