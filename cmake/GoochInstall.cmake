@@ -1,5 +1,6 @@
 # cmake --install: what a user or another project gets.
 #   bin/gooch                                   the command
+#   share/gooch/{references/paper,tools/*.gp}   the paper suite and the bench plot scripts
 #   <libdir>/libgooch_oiio.so                   the OpenImageIO module (found beside bin/../lib, at this
 #                                               configured <libdir>, or at $GOOCH_OIIO_MODULE)
 #   <libdir>/libgooch_{core,image,compare,image_io,testing}.a
@@ -14,6 +15,11 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 install(TARGETS gooch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# What the command reads at run time (harness/core/data_files.h): the paper
+# suite, `gooch figures`' default, and the bench plot scripts.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/references/paper DESTINATION ${CMAKE_INSTALL_DATADIR}/gooch/references)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/plot_bench.gp ${PROJECT_SOURCE_DIR}/tools/plot_scale.gp
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/gooch/tools)
 install(TARGETS gooch_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gooch_core gooch_image gooch_compare gooch_image_io gooch_testing
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

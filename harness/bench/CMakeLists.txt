@@ -5,5 +5,4 @@ add_library(gooch_bench STATIC bench.cpp bench_floor.cpp bench_output.cpp bench_
 gooch_target_defaults(gooch_bench)
 target_link_libraries(gooch_bench PUBLIC gooch_runner gooch_render gooch_compare gooch_suite nlohmann_json::nlohmann_json
   PRIVATE gooch_report)
-# The plot script is tools/plot_bench.gp of the source tree (GOOCH_PLOT_SCRIPT overrides it).
-target_compile_definitions(gooch_bench PRIVATE GOOCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The plot script is tools/plot_bench.gp (harness/core/data_files.h; GOOCH_PLOT_SCRIPT overrides it).

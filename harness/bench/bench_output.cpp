@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 
+#include "harness/core/data_files.h"
 #include "harness/core/error.h"
 #include "harness/core/files.h"
 #include "harness/core/printf_text.h"
@@ -362,7 +363,7 @@ nlohmann::json to_json(const std::vector<BenchRow>& rows, const std::string& sui
 
 fs::path plot_script_path() {
   if (const char* env = std::getenv("GOOCH_PLOT_SCRIPT"); env && *env) return env;
-  return fs::path(GOOCH_SOURCE_DIR) / "tools" / "plot_bench.gp";
+  return data_file("tools/plot_bench.gp");
 }
 
 OutputFiles write_bench_outputs(const std::vector<BenchRow>& rows, const std::string& suite_name,

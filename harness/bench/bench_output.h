@@ -59,7 +59,8 @@ struct ScaleFiles {
 ScaleFiles write_scale_outputs(const std::vector<ScalePoint>& points, const std::string& suite_name,
                                const std::string& case_name, const std::filesystem::path& out_dir);
 
-// tools/plot_bench.gp of the source tree (GOOCH_PLOT_SCRIPT overrides it).
+// tools/plot_bench.gp where data_file finds it (harness/core/data_files.h;
+// GOOCH_PLOT_SCRIPT overrides it).
 std::filesystem::path plot_script_path();
 
 }  // namespace gooch::bench

@@ -12,6 +12,7 @@
 #include "harness/core/paths.h"
 #include "harness/image_io/image_backend.h"
 #include "harness/image_io/image_io.h"
+#include "harness/core/data_files.h"
 #include "harness/report/html_report.h"
 #include "harness/runner/case_renderer.h"
 #include "harness/runner/contact_sheet.h"
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 
 struct FiguresOptions {
   gl::ContextOptions context;
-  std::string suite = std::string(GOOCH_SOURCE_DIR) + "/references/paper";
+  std::string suite = data_file("references/paper").string();
   std::string out = "out/figures";
   suite::LoadOptions load;
 };

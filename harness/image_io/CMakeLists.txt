@@ -6,11 +6,12 @@ add_library(gooch_image_io STATIC image_io.cpp png_codec.cpp)
 gooch_target_defaults(gooch_image_io)
 target_link_libraries(gooch_image_io PUBLIC gooch_image gooch_core PRIVATE PkgConfig::spng ${CMAKE_DL_LIBS} Threads::Threads)
 include(GNUInstallDirs)
-# Where the module is looked for besides the executable's folder: the build
-# tree and, for an installed copy linked into another program (find_package(gooch)),
-# the configured install folder (cmake/GoochInstall.cmake).
-target_compile_definitions(gooch_image_io PRIVATE GOOCH_MODULE_DIR="${PROJECT_BINARY_DIR}"
-                                                  GOOCH_INSTALL_MODULE_DIR="${CMAKE_INSTALL_FULL_LIBDIR}")
+# Where the module is looked for besides the executable's folder: the
+# installed libdir relative to the installed bin/ (a relative path, so that
+# the prefix can move; no absolute path is compiled in). Programs elsewhere
+# name the folder themselves (gooch_oiio_module_dir, image_io.cpp).
+file(RELATIVE_PATH gooch_bin_to_libdir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+target_compile_definitions(gooch_image_io PRIVATE GOOCH_BIN_TO_LIBDIR="${gooch_bin_to_libdir}")
 
 add_library(gooch_oiio MODULE oiio_module.cpp ../image/image.cpp ../core/error.cpp)
 target_link_libraries(gooch_oiio PRIVATE gooch_flags PkgConfig::OpenImageIO)

@@ -16,6 +16,14 @@
 #include "harness/image_io/image_backend.h"
 #include "harness/image_io/png_codec.h"
 
+// The folder of libgooch_oiio.so as the program that links gooch says it:
+// declared weak, so a program that defines none links and leaves it null.
+// The build tree's test main defines it (the build folder); so does the
+// source that find_package(gooch) adds to a consumer (the package's own
+// libdir wherever the prefix was found, cmake/goochConfig.cmake.in). The
+// library itself holds no path, so an installed prefix can be moved.
+extern "C" __attribute__((weak)) const char gooch_oiio_module_dir[];
+
 namespace gooch {
 
 namespace {
@@ -23,21 +31,21 @@ namespace {
 namespace fs = std::filesystem;
 
 const ImageBackend* load_backend(std::string& why) {
-  // $GOOCH_OIIO_MODULE when set (a program linking the installed package
-  // from elsewhere than its prefix); beside the running executable (the
-  // gooch binary, an installed copy); the configured install folder (other
-  // programs linking the installed package); the build tree this code was
-  // compiled in (test binaries).
+  // $GOOCH_OIIO_MODULE when set; the folder the linking program names
+  // (gooch_oiio_module_dir); beside the running executable (the gooch
+  // binary of the build tree); the libdir beside an installed bin/
+  // (GOOCH_BIN_TO_LIBDIR, a relative path).
   std::vector<fs::path> candidates;
   std::error_code ec;
   if (const char* env = std::getenv("GOOCH_OIIO_MODULE"); env && *env) candidates.emplace_back(env);
+  if (gooch_oiio_module_dir && *gooch_oiio_module_dir) {
+    candidates.push_back(fs::path(gooch_oiio_module_dir) / "libgooch_oiio.so");
+  }
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
     candidates.push_back(exe.parent_path() / "libgooch_oiio.so");
-    candidates.push_back(exe.parent_path() / ".." / "lib" / "libgooch_oiio.so");
+    candidates.push_back(exe.parent_path() / GOOCH_BIN_TO_LIBDIR / "libgooch_oiio.so");
   }
-  candidates.push_back(fs::path(GOOCH_INSTALL_MODULE_DIR) / "libgooch_oiio.so");
-  candidates.push_back(fs::path(GOOCH_MODULE_DIR) / "libgooch_oiio.so");
   for (const fs::path& c : candidates) {
     if (!fs::exists(c, ec)) {
       why += "\n  " + c.string() + ": not found";

@@ -49,8 +49,10 @@ TEST(Matching, FileAgainstFile) {
   EXPECT_IMAGE_FILE_MATCHES(actual, reference(), gooch::compare::Tolerance{});
 }
 
-// EXR goes through the installed OpenImageIO module ($GOOCH_OIIO_MODULE,
-// set by consumer_test.cmake to the prefix's copy).
+// EXR goes through the installed OpenImageIO module, found where
+// find_package(gooch) found the package (consumer_test.cmake runs this with
+// the prefix moved and the build tree hidden, and once with the prefix's
+// module gone, when it must fail).
 TEST(Matching, ExrThroughTheInstalledModule) {
   const std::string exr = std::string(std::getenv("CONSUMER_WORK") ? std::getenv("CONSUMER_WORK") : ".") +
                           "/frame.exr";
