@@ -353,7 +353,9 @@ inline MeshSanity check_mesh_sanity(const Mesh& mesh) {
   const Bounds bounds = mesh.bounds();
   const glm::vec3 extent = bounds.max - bounds.min;
   const float tolerance = 1e-6f * std::max({extent.x, extent.y, extent.z, 1e-30f});
-  const std::vector<std::uint32_t> cls = models::position_classes(mesh.positions, tolerance);
+  // The reference weld, not the production one: the oracle shares no code with
+  // what it checks.
+  const std::vector<std::uint32_t> cls = reference::position_classes(mesh.positions, tolerance);
   struct EdgeUse {
     std::uint32_t a, b;  // a < b
     int direction;       // +1 when the face runs a -> b

@@ -159,6 +159,9 @@ TEST_F(GlFullDisk, RenderFailsAtTheImageThatDoesNotFit) {
   EXPECT_NE(r.out.find("wrote " + (out / "small-a.png").string()), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("wrote " + (out / "big.png").string()), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out / "big.png"));
+  // The run stops at the failure: the case after it is not written.
+  EXPECT_EQ(r.out.find("wrote " + (out / "small-c.png").string()), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out / "small-c.png"));
   EXPECT_TRUE(testing::slurp(out / "small-a.png") == small_a_bytes);
   EXPECT_EQ(read_image((out / "small-a.png").string()).width, 8);
   EXPECT_TRUE(temporaries_in(disk.path()).empty());
@@ -239,6 +242,8 @@ TEST_F(FullDisk, TruthFailsAtTheImageThatDoesNotFit) {
   EXPECT_NE(r.out.find("wrote " + (out / "small-a.exr").string()), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("big.exr"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out / "big.exr"));
+  EXPECT_EQ(r.out.find("wrote " + (out / "small-c.exr").string()), std::string::npos) << r.out;  // nothing after the failure
+  EXPECT_FALSE(fs::exists(out / "small-c.exr"));
   EXPECT_EQ(read_image((out / "small-a.exr").string()).width, 8);
   EXPECT_TRUE(temporaries_in(disk.path()).empty());
 }
@@ -273,6 +278,7 @@ TEST_F(GlFileSizeLimit, RenderAndBlessFailWithTheFileAndTheReason) {
   EXPECT_NE(r.err.find((out / "big.png").string() + ": cannot write: File too large"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out / "big.png"));
   EXPECT_TRUE(fs::exists(out / "small-a.png"));
+  EXPECT_FALSE(fs::exists(out / "small-c.png"));  // the run stops at the failure
   EXPECT_TRUE(temporaries_in(work).empty());
 
   testing::GoochOptions unlimited;

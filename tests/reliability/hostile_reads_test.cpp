@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "harness/core/error.h"
 #include "models/mesh_import.h"
@@ -46,6 +47,26 @@ class HostileReadsBase {
     return run_gooch(args, o);
   }
   fs::path suite() const { return work / "suite"; }
+  // Every path under work, to show that a refused run created nothing: no
+  // output folder (out/ by default), no cache, no file beside the suite.
+  std::set<fs::path> tree() const {
+    std::set<fs::path> paths;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(work, fs::directory_options::skip_permission_denied, ec);
+         it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      paths.insert(it->path());
+    }
+    return paths;
+  }
+  // A run that must be refused before it writes anything.
+  testing::GoochRun refused(const std::vector<std::string>& args, bool as_nobody = false) {
+    const std::set<fs::path> before = tree();
+    testing::GoochRun r = gooch(args, as_nobody);
+    for (const fs::path& p : tree()) {
+      EXPECT_TRUE(before.count(p)) << args[0] << " " << args[1] << " was refused but created " << p;
+    }
+    return r;
+  }
   fs::path work;
 };
 
@@ -78,7 +99,7 @@ TEST_F(HostileReads, ASuiteThatIsNotARegularFileIsRefusedAtOnce) {
                {"/dev/zero", "it is a character device, not a regular file"},
                {(work / "folder-suite").string(), "it is a directory, not a regular file"}};
   for (const auto& c : cases) {
-    const testing::GoochRun r = gooch({"check", c.path});
+    const testing::GoochRun r = refused({"check", c.path});
     EXPECT_EQ(r.code, 6) << c.path << ": " << r.err;
     const std::string named = c.path == (work / "folder-suite").string() ? c.path + "/suite.toml" : c.path;
     EXPECT_NE(r.err.find(named + ": cannot read the suite file: " + c.kind), std::string::npos) << r.err;
@@ -96,7 +117,7 @@ TEST_F(HostileReads, FileSystemErrorsOnTheSuiteAreInputErrorsNamingThePath) {
                {too_long, "File name too long"},
                {(work / "missing" / "suite.toml").string(), "No such file or directory"}};
   for (const auto& c : cases) {
-    const testing::GoochRun r = gooch({"render", c.path});
+    const testing::GoochRun r = refused({"render", c.path});
     EXPECT_EQ(r.code, 6) << c.path << ": " << r.err;
     EXPECT_NE(r.err.find(c.path + ": cannot read the suite file: " + c.reason), std::string::npos) << r.err;
   }
@@ -105,7 +126,7 @@ TEST_F(HostileReads, FileSystemErrorsOnTheSuiteAreInputErrorsNamingThePath) {
 TEST_F(HostileReads, AnUnreadableSuiteIsPermissionDenied) {
   write_suite("[[case]]\nname = \"a\"\n");
   fs::permissions(suite() / "suite.toml", fs::perms::owner_write);
-  const testing::GoochRun r = gooch({"render", (suite() / "suite.toml").string()}, /*as_nobody=*/true);
+  const testing::GoochRun r = refused({"render", (suite() / "suite.toml").string()}, /*as_nobody=*/true);
   EXPECT_EQ(r.code, 6) << r.err;
   EXPECT_NE(r.err.find((suite() / "suite.toml").string() + ": cannot read the suite file: Permission denied"),
             std::string::npos)
@@ -117,7 +138,7 @@ TEST_F(HostileReads, AnUnreadableSuiteIsPermissionDenied) {
 TEST_F(HostileReads, MeshesAndReferencesThatAreNotRegularFilesAreParseErrors) {
   ASSERT_EQ(mkfifo((suite() / "mesh.obj").c_str(), 0600), 0);
   write_suite("[[case]]\nname = \"a\"\nmodel = { file = \"mesh.obj\" }\n");
-  testing::GoochRun r = gooch({"render", suite().string()});
+  testing::GoochRun r = refused({"render", suite().string()});
   EXPECT_EQ(r.code, 6) << r.err;
   EXPECT_NE(r.err.find("suite.toml:9:18: case 'a': model: file: " + (suite() / "mesh.obj").string() +
                        ": cannot read the mesh file: it is a FIFO (named pipe), not a regular file"),
@@ -126,7 +147,7 @@ TEST_F(HostileReads, MeshesAndReferencesThatAreNotRegularFilesAreParseErrors) {
 
   ASSERT_EQ(mkfifo((suite() / "b.png").c_str(), 0600), 0);  // case b's default reference
   write_suite("[[case]]\nname = \"b\"\n");
-  r = gooch({"check", suite().string()});
+  r = refused({"check", suite().string()});
   EXPECT_EQ(r.code, 6) << r.err;
   EXPECT_NE(r.err.find("suite.toml:8:8: case 'b': name: " + (suite() / "b.png").string() +
                        ": cannot read the reference image: it is a FIFO (named pipe), not a regular file"),
@@ -136,7 +157,7 @@ TEST_F(HostileReads, MeshesAndReferencesThatAreNotRegularFilesAreParseErrors) {
   fs::create_symlink(suite() / "loop2.png", suite() / "loop1.png");
   fs::create_symlink(suite() / "loop1.png", suite() / "loop2.png");
   write_suite("[[case]]\nname = \"c\"\nreference = \"loop1.png\"\n");
-  r = gooch({"check", suite().string()});
+  r = refused({"check", suite().string()});
   EXPECT_EQ(r.code, 6) << r.err;
   EXPECT_NE(r.err.find("case 'c': reference: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("Too many levels of symbolic links"), std::string::npos) << r.err;
@@ -148,7 +169,7 @@ TEST_F(HostileReads, AnOversizedMeshIsRejectedBeforeItIsRead) {
   std::ofstream(big) << kTriangle;
   fs::resize_file(big, std::uint64_t(2) << 30);  // sparse: no blocks, 2 GiB of size
   write_suite("[[case]]\nname = \"a\"\nmodel = { file = \"big.obj\" }\n");
-  const testing::GoochRun r = gooch({"render", suite().string()});
+  const testing::GoochRun r = refused({"render", suite().string()});
   EXPECT_EQ(r.code, 6) << r.err;
   EXPECT_NE(r.err.find(big.string() + ": cannot read the mesh file: 2.0 GiB, over the 1.0 GiB limit for a mesh file"),
             std::string::npos)

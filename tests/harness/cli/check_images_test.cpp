@@ -166,15 +166,28 @@ TEST(CheckImagesWithoutGl, JudgesImagesOnAMachineWithNoGlBackend) {
     ++copied;
   }
   ASSERT_EQ(copied, 42);
+  // One image changed, so that passing proves the folder's files are what is
+  // judged (a check of the references against themselves would pass too).
+  const std::string altered_case = "sphere-gooch";
+  ImageF altered = read_image((images / (altered_case + ".png")).string());
+  for (std::size_t i = 0; i < altered.pixels.size(); ++i) {
+    if (i % std::size_t(altered.channels) < 3) altered.pixels[i] = 1.0f - altered.pixels[i];  // colour, not alpha
+  }
+  write_image((images / (altered_case + ".png")).string(), altered);
   testing::GoochOptions no_gl;
   no_gl.env = {{"GOOCH_NO_GL", "1"}};
 
   const GoochRun judged =
       run_gooch({"check", paper.string(), "--images", images.string(), "--out", (dir / "refs").string()}, no_gl);
-  EXPECT_EQ(judged.code, 0) << judged.out << judged.err;
+  EXPECT_EQ(judged.code, 2) << judged.out << judged.err;  // the altered case fails
   const std::map<std::string, nlohmann::json> cases = cases_of(dir / "refs");
   EXPECT_EQ(cases.size(), 42u);
   for (const auto& [name, c] : cases) {
+    if (name == altered_case) {
+      EXPECT_EQ(c["status"], "fail") << name << ": " << c["message"];
+      EXPECT_GT(c["metrics"]["max_error"].get<double>(), 0.0) << name;
+      continue;
+    }
     EXPECT_EQ(c["status"], "pass") << name << ": " << c["message"];
     EXPECT_EQ(c["metrics"]["max_error"], 0.0) << name;
   }
@@ -186,10 +199,32 @@ TEST(CheckImagesWithoutGl, JudgesImagesOnAMachineWithNoGlBackend) {
   const GoochRun truth = run_gooch({"check", paper.string(), "--images", images.string(), "--case", "sphere-lambert",
                                     "--against", "truth", "--spp", "1", "--out", (dir / "truth").string()},
                                    no_gl);
-  EXPECT_TRUE(truth.code == 0 || truth.code == 1 || truth.code == 2) << truth.code << truth.out << truth.err;
   const std::map<std::string, nlohmann::json> truth_cases = cases_of(dir / "truth");
   ASSERT_EQ(truth_cases.size(), 1u);
-  EXPECT_GT(truth_cases.at("sphere-lambert")["metrics"]["rms"].get<double>(), 0.0);  // judged against a traced truth
+  const nlohmann::json& traced = truth_cases.at("sphere-lambert");
+  // One jittered sample a pixel leaves the edge pixels noisy, so the verdict
+  // is not fixed here; the exit code must be the one its status gives
+  // (exit codes, README) and the status a verdict, not an error.
+  const std::map<std::string, int> code_of{{"pass", 0}, {"warn", 1}, {"fail", 2}};
+  ASSERT_TRUE(code_of.count(traced["status"].get<std::string>())) << traced << truth.err;
+  EXPECT_EQ(truth.code, code_of.at(traced["status"].get<std::string>())) << truth.out << truth.err;
+  const double rms = traced["metrics"]["rms"].get<double>();
+  EXPECT_GT(rms, 0.0);  // judged against a traced truth
+  // The same image inverted is far from the truth: it fails with exit 2.
+  ImageF inverted = read_image((images / "sphere-lambert.png").string());
+  for (std::size_t i = 0; i < inverted.pixels.size(); ++i) {
+    if (i % std::size_t(inverted.channels) < 3) inverted.pixels[i] = 1.0f - inverted.pixels[i];
+  }
+  write_image((images / "sphere-lambert.png").string(), inverted);
+  const GoochRun wrong = run_gooch({"check", paper.string(), "--images", images.string(), "--case", "sphere-lambert",
+                                    "--against", "truth", "--spp", "1", "--out", (dir / "truth-wrong").string()},
+                                   no_gl);
+  EXPECT_EQ(wrong.code, 2) << wrong.out << wrong.err;
+  const std::map<std::string, nlohmann::json> wrong_cases = cases_of(dir / "truth-wrong");
+  ASSERT_EQ(wrong_cases.count("sphere-lambert"), 1u);
+  const nlohmann::json& far = wrong_cases.at("sphere-lambert");
+  EXPECT_EQ(far["status"], "fail") << far;
+  EXPECT_GT(far["metrics"]["rms"].get<double>(), 10.0 * rms) << far;
 
   // What needs GL says so.
   const GoochRun rendering =

@@ -312,6 +312,9 @@ TEST(PngDecode, AgreesWithOpenImageIoCodeForCode) {
   fs::remove_all(dir);
 }
 
+// write_image, read_image and read_image_metadata on a .png take libspng
+// (png_codec.h), never OpenImageIO: each is told apart by something only the
+// direct path produces.
 TEST(PngFiles, ReadAndWriteGoThroughTheDirectPathWithTextChunks) {
   const fs::path dir = temp_dir();
   const std::string path = (dir / "m.png").string();
@@ -319,15 +322,42 @@ TEST(PngFiles, ReadAndWriteGoThroughTheDirectPathWithTextChunks) {
   WriteOptions o;
   o.metadata["gooch:case"] = "sphere";
   write_image(path, img, o);
+  // Written: byte for byte what png::encode gives (OpenImageIO's libpng
+  // writes other bytes for the same image).
+  const std::string written = read_input_file(path, kMaxImageFileBytes, "image");
+  const std::vector<unsigned char> direct = png::encode(path, img, o);
+  const std::vector<unsigned char> oiio = image_backend().encode_float(path, img, o);
+  ASSERT_NE(direct, oiio) << "the two encoders write the same bytes: this test cannot tell them apart";
+  EXPECT_EQ(written, std::string(direct.begin(), direct.end()));
+
   ImageFileInfo info;
   const ImageF back = read_image(path, &info);
   EXPECT_EQ(info.format, "png");
   EXPECT_EQ(info.sample_type, "8-bit");
   EXPECT_EQ(info.channels, 4);
   EXPECT_EQ(back.width, 3);
+  // Text: exactly the file's tEXt chunks, as libspng reads them (OpenImageIO
+  // adds its own attributes).
   const auto meta = read_image_metadata(path);
   EXPECT_EQ(meta.at("gooch:case"), "sphere");
   EXPECT_EQ(meta.at("Software").rfind("gooch ", 0), 0u);
+  const auto oiio_meta = image_backend().decode_metadata(path, written);
+  ASSERT_NE(png::decode_text(path, written), oiio_meta) << "both readers give the same text";
+  EXPECT_EQ(meta, png::decode_text(path, written));
+
+  // Read: a palette file, which libspng's path reports as a palette and
+  // OpenImageIO as the 8-bit RGB it expands it to.
+  std::string plte;
+  for (int i = 0; i < 4; ++i) plte += {char(i * 80), char(10 + i), char(200 - i * 50)};
+  const std::string palette = tp::png(5, 3, 2, 3, 1, ramp(15, 3), tp::chunk("PLTE", plte));
+  const std::string palette_path = (dir / "p.png").string();
+  write_file_atomically(palette_path, palette);
+  ImageFileInfo oiio_info;
+  (void)image_backend().decode(palette_path, palette, kCap, &oiio_info);
+  ImageFileInfo read_info;
+  (void)read_image(palette_path, &read_info);
+  EXPECT_EQ(read_info.sample_type, "2-bit palette");
+  EXPECT_NE(oiio_info.sample_type, read_info.sample_type);
   fs::remove_all(dir);
 }
 

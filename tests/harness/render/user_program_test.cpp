@@ -243,16 +243,28 @@ TEST_F(GlUserProgram, ABindingOfNoActiveUniformIsAWarning) {
       << w[0];
 }
 
-TEST_F(GlUserProgram, UniformBlocksAndSamplersAreRefusedByName) {
+// Each refusal alone in its program, so that each is reached: a block is
+// checked before the default block's uniforms, and would hide a sampler.
+TEST_F(GlUserProgram, UniformBlocksAreRefusedByName) {
   const fs::path vert = write("b.vert", "#version 330 core\nin vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n");
   const fs::path frag = write("b.frag",
                               "#version 330 core\nlayout(std140) uniform Material { vec4 tint; };\n"
-                              "uniform sampler2D ramp;\nout vec4 c;\n"
-                              "void main() { c = tint + texture(ramp, vec2(0.5)); }\n");
+                              "out vec4 c;\nvoid main() { c = tint; }\n");
   scene::UserShaderSpec s = spec_of(vert, frag, "p");
   const UserProgram p(s);
   const std::string e = error_of([&] { (void)p.check_bindings(s, gooch_params); });
   EXPECT_NE(e.find("uniform block 'Material' is not supported"), std::string::npos) << e;
+}
+
+TEST_F(GlUserProgram, SamplersAreRefusedByName) {
+  const fs::path vert = write("s.vert", "#version 330 core\nin vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n");
+  const fs::path frag = write("s.frag",
+                              "#version 330 core\nuniform sampler2D ramp;\nout vec4 c;\n"
+                              "void main() { c = texture(ramp, vec2(0.5)); }\n");
+  scene::UserShaderSpec s = spec_of(vert, frag, "p");
+  const UserProgram p(s);
+  const std::string e = error_of([&] { (void)p.check_bindings(s, gooch_params); });
+  EXPECT_NE(e.find("uniform 'ramp' is sampler2D, which gooch cannot bind"), std::string::npos) << e;
 }
 
 TEST_F(GlUserProgram, AttributesTheMeshCannotFeedAreErrors) {

@@ -11,6 +11,7 @@
 #include "harness/core/fields.h"
 #include "harness/runner/case_hash.h"
 #include "harness/runner/case_truth.h"
+#include "lighting/models.h"
 #include "tests/support/field_perturbation.h"
 
 namespace gooch::runner {
@@ -58,6 +59,68 @@ TEST(CaseHash, EveryFieldOfTheCaseChangesItButItsNameCaptionAndReferencePath) {
     }
   });
   EXPECT_GT(changed, 40);  // the metal model alone has 17 fields
+}
+
+// The fields visited only where a case sets them (a user shader,
+// tolerance_for, unsupported, requires): set, every field inside changes the
+// hash, and so does unsetting each.
+TEST(CaseHash, TheOptionalFieldsChangeItWhenSetAndWhenUnset) {
+  const models::Mesh mesh = triangle();
+  suite::CaseSpec spec;
+  spec.name = "c";
+  spec.shader.emplace();
+  spec.shader->vertex = "/suite/npr.vert";
+  spec.shader->fragment = "/suite/npr.frag";
+  spec.shader->include_dirs = {"/suite/include"};
+  spec.shader->output = "colour";
+  spec.shader->uniforms.push_back({"u_weight", {}, "suite.toml:3:1"});
+  spec.shader->vertex_source.text = "void main() {}";
+  spec.shader->fragment_source.text = "void main() {}";
+  spec.tolerance_for["softpipe"] = spec.tolerance;
+  spec.unsupported = suite::UnsupportedPolicy::skip;
+  spec.requires_gl.gl_major = 4;
+  spec.requires_gl.gl_minor = 5;
+  spec.requires_gl.extensions = {"GL_ARB_sample_shading"};
+  const std::string h0 = hash_inputs(case_inputs(spec, mesh, llvmpipe()));
+  std::set<std::string> reached;
+  testing::for_each_field_change<suite::CaseSpec>(spec, [&](const suite::CaseSpec& c, const std::string& path) {
+    const std::string root = path.substr(0, path.find('.'));
+    if (root == "shader" || root == "tolerance_for" || root == "unsupported" || root == "requires") reached.insert(path);
+    if (starts_with_any(path, {"name", "caption", "reference"})) return;
+    EXPECT_NE(hash_inputs(case_inputs(c, mesh, llvmpipe())), h0) << path;
+  });
+  for (const char* path : {"shader.vertex", "shader.output", "shader.uniforms", "tolerance_for", "unsupported",
+                           "requires.gl_major", "requires.extensions"}) {
+    EXPECT_TRUE(reached.count(path)) << path << " was never changed";
+  }
+  EXPECT_GT(reached.size(), 12u);
+  suite::CaseSpec unset = spec;
+  unset.shader.reset();
+  EXPECT_NE(hash_inputs(case_inputs(unset, mesh, llvmpipe())), h0) << "shader unset";
+  unset = spec;
+  unset.tolerance_for.clear();
+  EXPECT_NE(hash_inputs(case_inputs(unset, mesh, llvmpipe())), h0) << "tolerance_for unset";
+  unset = spec;
+  unset.unsupported = suite::UnsupportedPolicy::error;
+  EXPECT_NE(hash_inputs(case_inputs(unset, mesh, llvmpipe())), h0) << "unsupported unset";
+  unset = spec;
+  unset.requires_gl = {};
+  EXPECT_NE(hash_inputs(case_inputs(unset, mesh, llvmpipe())), h0) << "requires unset";
+}
+
+// Each lighting model, at its defaults, hashes apart from every other.
+TEST(CaseHash, SwitchingTheLightingModelChangesIt) {
+  const models::Mesh mesh = triangle();
+  std::set<std::string> hashes;
+  std::size_t models = 0;
+  for (const lighting::ModelInfo& m : lighting::model_list()) {
+    suite::CaseSpec spec;
+    spec.lighting = lighting::default_params(m.name);
+    hashes.insert(hash_inputs(case_inputs(spec, mesh, llvmpipe())));
+    ++models;
+  }
+  EXPECT_GT(models, 5u);
+  EXPECT_EQ(hashes.size(), models);
 }
 
 TEST(CaseHash, TheMeshShadersRendererDriverAndToolVersionChangeIt) {

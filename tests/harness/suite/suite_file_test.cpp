@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -531,7 +532,9 @@ TEST(SuiteFormatDoc, RangeTablesAreTheDeclaredOnes) {
 // with a documented code; no other exception escapes (it would be exit 10,
 // "internal", on user input). The keys come from the tables the reader uses:
 // each lighting model's visit() list, each procedural shape's options, the
-// tolerance fields, and the case keys of docs/suite-format.md.
+// tolerance fields, the keys of tolerance_for, requires, shader and
+// [[figure]]; every key of the case-key table in docs/suite-format.md must be
+// among them.
 TEST(SuiteFile, HostileValuesOfEveryKeyAreAcceptedOrGoochErrorsNeverOtherExceptions) {
   const std::vector<std::string> values = {
       "nan", "inf", "-inf", "-1", "0", "2147483648", "9223372036854775807", "-9223372036854775808", "1e308",
@@ -572,7 +575,48 @@ TEST(SuiteFile, HostileValuesOfEveryKeyAreAcceptedOrGoochErrorsNeverOtherExcepti
   }
   lines.push_back("model = { file = VALUE }");
   lines.push_back("model = { procedural = VALUE }");
+  for (const char* key : {"unsupported", "requires", "tolerance_for"}) lines.push_back(std::string(key) + " = VALUE");
+  for (const char* key : {"gl", "extensions"}) lines.push_back(std::string("requires = { ") + key + " = VALUE }");
+  lines.push_back("tolerance_for = { llvmpipe = VALUE }");
+  lines.push_back("tolerance_for = { VALUE = { threshold = 0.1 } }");
+  for (const compare::ToleranceField& f : compare::tolerance_fields()) {
+    lines.push_back(std::string("tolerance_for = { softpipe = { ") + f.name + " = VALUE } }");
+  }
+  // The shader's keys, each beside stages that exist (the paper suite's own
+  // user shader folder), so that the key itself is what is read.
+  const std::string stages = "vertex = \"" + (fs::path(GOOCH_SOURCE_DIR) / "references/user-shaders/shaders/world/npr.vert").string() +
+                             "\", fragment = \"" +
+                             (fs::path(GOOCH_SOURCE_DIR) / "references/user-shaders/shaders/world/npr.frag").string() + "\"";
+  for (const char* key : {"vertex", "fragment", "include", "attributes", "output", "uniforms"}) {
+    lines.push_back(std::string("shader = { ") + key + " = VALUE }");
+    if (std::string(key) != "vertex" && std::string(key) != "fragment") {
+      lines.push_back("shader = { " + stages + ", " + key + " = VALUE }");
+    }
+  }
+  for (const char* key : {"position", "normal", "texcoord"}) {
+    lines.push_back("shader = { " + stages + ", attributes = { " + key + " = VALUE } }");
+  }
+  lines.push_back("shader = { " + stages + ", uniforms = { u = VALUE } }");
   ASSERT_GT(lines.size(), 100u);
+
+  // Every key of the case-key table in docs/suite-format.md is tried.
+  {
+    const std::string doc = testing::slurp(fs::path(GOOCH_SOURCE_DIR) / "docs" / "suite-format.md");
+    const std::size_t from = doc.find("\n## Case keys");
+    ASSERT_NE(from, std::string::npos);
+    const std::size_t to = doc.find("\n## ", from + 1);
+    std::istringstream table(doc.substr(from, to - from));
+    int documented = 0;
+    for (std::string row; std::getline(table, row);) {
+      if (row.rfind("| `", 0) != 0) continue;
+      const std::string key = row.substr(3, row.find('`', 3) - 3);
+      if (key == "name") continue;  // every case has one; it is the case's identity, not a value to vary
+      ++documented;
+      const bool tried = std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.rfind(key + " = ", 0) == 0; });
+      EXPECT_TRUE(tried) << "the case key '" << key << "' of docs/suite-format.md is never given a hostile value";
+    }
+    EXPECT_GT(documented, 15);
+  }
 
   int accepted = 0, refused = 0;
   for (const std::string& line : lines) {
@@ -595,6 +639,25 @@ TEST(SuiteFile, HostileValuesOfEveryKeyAreAcceptedOrGoochErrorsNeverOtherExcepti
         EXPECT_NE(std::string(e.what()).find("suite.toml:"), std::string::npos) << key_line << ": " << e.what();
       } catch (const std::exception& e) {
         ADD_FAILURE() << key_line << ": " << typeid(e).name() << " escaped (exit 10 on user input): " << e.what();
+      }
+    }
+  }
+  // A figure's keys, in a suite whose case is sound.
+  for (const char* key : {"name", "title", "caption", "measure", "rows"}) {
+    for (const std::string& value : values) {
+      std::string text = "[[case]]\nname = \"c\"\nmodel = \"sphere\"\nlighting = { model = \"gooch\" }\n[[figure]]\n";
+      if (std::string(key) != "name") text += "name = \"f\"\n";
+      if (std::string(key) != "rows") text += "rows = [[\"c\"]]\n";
+      text += std::string(key) + " = " + value + "\n";
+      try {
+        parse_suite(text, fs::temp_directory_path() / "gooch-hostile-values" / "suite.toml");
+        ++accepted;
+      } catch (const Error& e) {
+        ++refused;
+        EXPECT_EQ(e.code(), ExitCode::input) << "figure " << key << " = " << value << ": " << e.what();
+        EXPECT_NE(std::string(e.what()).find("suite.toml:"), std::string::npos) << key << ": " << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "figure " << key << " = " << value << ": " << typeid(e).name() << " escaped: " << e.what();
       }
     }
   }
