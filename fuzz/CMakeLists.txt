@@ -48,10 +48,11 @@ gooch_add_fuzzer(fuzz_image_read_oiio image_read_oiio_fuzzer.cpp gooch_image_io)
 # repeats the same mutations (a faster machine only goes further along them)
 # (read-only: new inputs go to a scratch folder in the build tree, emptied
 # at the start of each run, and what a crash leaves to artifacts/<target>,
-# kept: smoke_run.sh). Each must run at least its minimum of inputs
-# (measured rates are in docs/performance.md; the minimums are well under
-# them, so that only a run that stalled or never started misses one), and
-# fails on a missing binary or seed folder or a non-zero libFuzzer exit.
+# kept: smoke_run.sh). Each must run at least its minimum of inputs, set an
+# order of magnitude below what it runs on a loaded 2-core machine, so that
+# only a run that stalled or never started misses it (a minimum, not a speed
+# test), and fails on a missing binary or seed folder or a non-zero
+# libFuzzer exit.
 # Fork mode with -ignore_ooms and -ignore_timeouts: OpenEXR allocates
 # whatever size a corrupt attribute declares (measured: a 1.9 GB string) and
 # assimp can spin on a malformed file; those are the decoders' resource
