@@ -9,8 +9,24 @@
 
 namespace gooch {
 
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+}  // namespace
+
 void keep_and_reuse_memory() {
-  if (std::getenv("GOOCH_MALLOC_DEFAULTS")) return;
+  if (kAddressSanitizer || std::getenv("GOOCH_MALLOC_DEFAULTS")) return;
   constexpr std::size_t kReserve = std::size_t(3) << 29;  // 1.5 GiB of address space, not memory
   mallopt(M_ARENA_MAX, 1);
   mallopt(M_MMAP_MAX, 0);

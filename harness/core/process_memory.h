@@ -18,6 +18,9 @@
 //   kernel honours in its `madvise` mode: the buffers get 2 MiB pages where
 //   the kernel has them.
 // Setting GOOCH_MALLOC_DEFAULTS (to anything) leaves glibc's defaults alone.
+// Under AddressSanitizer it does nothing: ASan's allocator replaces glibc's
+// (mallopt and the heap reserve would not reach it), and the reserve's free
+// would write its shadow (an eighth of it: 192 MiB) as resident memory.
 // Measured effect on `gooch render` of a 1.3M-triangle case with edges and
 // on the paper suite: README, "Speed, measured".
 
