@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/sanitizer.h"
 #include "tests/support/slurp.h"
 
 namespace gooch::testing {
@@ -32,8 +33,9 @@ struct GoochOptions {
   std::filesystem::path cwd;     // empty: the test's own
   long long max_file_bytes = 0;  // RLIMIT_FSIZE in the child; 0: none
   // A run that hangs is killed (SIGALRM) and shows as code -1, so that a
-  // hang fails its test instead of stalling the whole test binary.
-  unsigned timeout_seconds = 120;
+  // hang fails its test instead of stalling the whole test binary; longer in
+  // the sanitizer build (tests/support/sanitizer.h).
+  unsigned timeout_seconds = 120 * kTimeFactor;
   bool as_nobody = false;  // drop root first (uid/gid 65534): root reads every file
   std::vector<std::pair<std::string, std::string>> env;  // set in the child (e.g. GOOCH_NO_GL=1)
 };

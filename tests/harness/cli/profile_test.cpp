@@ -79,7 +79,10 @@ TEST_F(GlProfile, MainThreadStagesAddUpToTheWallTime) {
   // test's clock, started before fork, must see at least as much.
   EXPECT_LE(wall, outside_ms + 10.0);
   EXPECT_LE(main, wall + 1.0) << "a stage was counted twice";
-  EXPECT_GE(main, wall - 0.05 * (wall - start_up) - 20.0)
+  // At most 5% of the time after start-up outside every stage: gooch's own
+  // glue, which the sanitizer build slows more than the GL driver's stages
+  // (tests/support/sanitizer.h).
+  EXPECT_GE(main, wall - 0.05 * testing::kTimeFactor * (wall - start_up) - 20.0)
       << "unaccounted: " << wall - main << " ms of " << wall << "\n" << r.out;
   // The GL stages ran on the main thread; decoding, comparing and encoding
   // on the worker; a case's edge work on its own thread while the surface
