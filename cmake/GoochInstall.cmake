@@ -10,7 +10,9 @@
 #                                               gooch::testing (EXPECT_IMAGE_MATCHES, GoogleTest)
 # The package's targets are written by hand (goochConfig.cmake.in) rather
 # than exported: the build's targets carry gooch's own warning flags
-# (gooch_flags), which are no business of a consumer's.
+# (gooch_flags), which are no business of a consumer's. Its sanitizer flags
+# are (GOOCH_SANITIZE): a consumer of an instrumented build gets them as
+# the targets' INTERFACE compile and link options.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

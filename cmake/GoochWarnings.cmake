@@ -12,9 +12,16 @@ endif()
 if(GOOCH_WERROR)
   target_compile_options(gooch_flags INTERFACE -Werror)
 endif()
+# The sanitizer flags are also the installed package's (GoochInstall.cmake):
+# its static libraries are then instrumented, and what links them needs the
+# sanitizer runtime.
+set(GOOCH_SANITIZER_COMPILE_OPTIONS "")
+set(GOOCH_SANITIZER_LINK_OPTIONS "")
 if(GOOCH_SANITIZE)
-  target_compile_options(gooch_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(gooch_flags INTERFACE -fsanitize=address,undefined)
+  set(GOOCH_SANITIZER_COMPILE_OPTIONS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  set(GOOCH_SANITIZER_LINK_OPTIONS -fsanitize=address,undefined)
+  target_compile_options(gooch_flags INTERFACE ${GOOCH_SANITIZER_COMPILE_OPTIONS})
+  target_link_options(gooch_flags INTERFACE ${GOOCH_SANITIZER_LINK_OPTIONS})
 endif()
 # Includes name paths from the repository root ("harness/compare/flip.h"),
 # also in a project that builds only part of the tree (tests/layering).
