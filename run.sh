@@ -1,23 +1,28 @@
 #!/usr/bin/env bash
-# The two quick-start commands (README.md). Each does its own setup: installs
+# The quick-start commands (README.md). Each does its own setup: installs
 # missing Debian packages (tools/setup-deps.sh), configures and builds.
 #   ./run.sh figures [gooch figures options]   the main job: the paper's figures
 #   ./run.sh test    [ctest options]           the whole test suite: the fuzz smoke runs
 #                                              (clang build in build/fuzz; GOOCH_SKIP_FUZZ=1 skips
 #                                              them), then every CTest test of the main build
-# Under CI=true the build uses the `ci` preset (warnings are errors).
+#   ./run.sh test-sanitize [ctest options]     every CTest test of the `debug` preset's build
+#                                              (build/debug: ASan + UBSan, leaks found; only the
+#                                              third-party leaks of tests/sanitizer/lsan-suppressions.txt
+#                                              are suppressed)
+# Under CI=true the main build uses the `ci` preset (warnings are errors).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 job=${1:-}
 [ $# -gt 0 ] && shift
 case "$job" in
-  figures|test) ;;
-  *) echo "usage: ./run.sh figures|test [options]" >&2; exit 5 ;;
+  figures|test|test-sanitize) ;;
+  *) echo "usage: ./run.sh figures|test|test-sanitize [options]" >&2; exit 5 ;;
 esac
 
 tools/setup-deps.sh
 preset=release
 if [ "${CI:-}" = "true" ]; then preset=ci; fi
+if [ "$job" = test-sanitize ]; then preset=debug; fi
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset" -j "$(nproc)"
 
@@ -33,6 +38,9 @@ case "$job" in
     else
       echo "run.sh: GOOCH_SKIP_FUZZ=1: fuzz smoke runs skipped"
     fi
+    exec ctest --preset "$preset" -j "$(nproc)" "$@"
+    ;;
+  test-sanitize)
     exec ctest --preset "$preset" -j "$(nproc)" "$@"
     ;;
 esac
