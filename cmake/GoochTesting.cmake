@@ -14,12 +14,23 @@
 #         (checked over its link graph by gooch_check_layers).
 find_package(GTest REQUIRED)
 
+# How much longer a test may take in this build than its stated bound: the
+# sanitizer build (-O0, ASan + UBSan) runs gooch's code several times slower.
+# Scales the CTest timeouts that tests set and, through
+# GOOCH_TEST_TIME_FACTOR, the time bounds inside tests (tests/support/sanitizer.h).
+if(GOOCH_SANITIZE)
+  set(GOOCH_TEST_TIME_FACTOR 4)
+else()
+  set(GOOCH_TEST_TIME_FACTOR 1)
+endif()
+
 if(NOT TARGET gooch_test_main)
   # main() of every test binary: GL-free and OpenImageIO-free.
   add_library(gooch_test_main STATIC ${GOOCH_ROOT}/tests/support/test_main.cpp)
   gooch_target_defaults(gooch_test_main)
   target_link_libraries(gooch_test_main PUBLIC GTest::gtest)
-  target_compile_definitions(gooch_test_main PRIVATE GOOCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_compile_definitions(gooch_test_main PRIVATE GOOCH_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                             PUBLIC GOOCH_TEST_TIME_FACTOR=${GOOCH_TEST_TIME_FACTOR})
 endif()
 
 define_property(GLOBAL PROPERTY GOOCH_TEST_ENTRIES BRIEF_DOCS "binary|filter|kind of each CTest entry"

@@ -18,4 +18,5 @@ add_test(NAME install.consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${consumer_work} "-DOPTIONS=${consumer_options}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
-set_tests_properties(install.consumer PROPERTIES LABELS unit TIMEOUT 600 ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2")
+math(EXPR timeout "600 * ${GOOCH_TEST_TIME_FACTOR}")
+set_tests_properties(install.consumer PROPERTIES LABELS unit TIMEOUT ${timeout} ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2")

@@ -36,7 +36,8 @@ add_test(NAME layering.compare-alone
                  ${CMAKE_CURRENT_BINARY_DIR}/compare_alone --build-generator ${CMAKE_GENERATOR}
                  --build-options ${alone_options}
                  --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
-set_tests_properties(layering.compare-alone PROPERTIES LABELS unit TIMEOUT 600
+math(EXPR timeout "600 * ${GOOCH_TEST_TIME_FACTOR}")
+set_tests_properties(layering.compare-alone PROPERTIES LABELS unit TIMEOUT ${timeout}
   ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2")
 
 # No GL object without an owner (harness/gl/gl_object.h): no glGen*/glCreate*

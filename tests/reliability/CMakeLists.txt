@@ -10,4 +10,5 @@ gooch_add_test_binary(reliability GL
 target_compile_definitions(reliability_tests PRIVATE GOOCH_BINARY="$<TARGET_FILE:gooch>"
                                                      GOOCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(reliability_tests gooch)
-set_tests_properties(reliability.unit reliability.gl PROPERTIES TIMEOUT 300)
+math(EXPR timeout "300 * ${GOOCH_TEST_TIME_FACTOR}")
+set_tests_properties(reliability.unit reliability.gl PROPERTIES TIMEOUT ${timeout})

@@ -21,8 +21,11 @@ inline constexpr bool kSanitizerBuild = false;
 #endif
 
 // How much longer anything may take in this build than the release build's
-// bound says: 4 under the sanitizers, where the slowest test binaries take
-// about three times as long (docs/sanitizers.md), 1 otherwise.
-inline constexpr unsigned kTimeFactor = kSanitizerBuild ? 4 : 1;
+// bound says: GOOCH_TEST_TIME_FACTOR (cmake/GoochTesting.cmake, which scales
+// the CTest timeouts by the same), 4 under the sanitizers, 1 otherwise.
+#ifndef GOOCH_TEST_TIME_FACTOR
+#define GOOCH_TEST_TIME_FACTOR 1
+#endif
+inline constexpr unsigned kTimeFactor = GOOCH_TEST_TIME_FACTOR;
 
 }  // namespace gooch::testing
