@@ -85,9 +85,10 @@ CLI::Validator shard_spec() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         std::string why;
-        return parse_shard(text, &why) ? "" : why;
+        if (text == "auto") return "";
+        return parse_shard(text, &why) ? "" : why + ", or auto (from the CI's parallelism)";
       },
-      "I/N");
+      "I/N|auto");
 }
 
 void add_context_options(CLI::App& app, gl::ContextOptions& options) {

@@ -1,4 +1,5 @@
 // gooch render / check / bless / figures / report merge: the suite commands.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,14 +8,17 @@
 #include <optional>
 
 #include "harness/accept/bless_from.h"
+#include "harness/cli/ci_outputs.h"
 #include "harness/cli/commands.h"
 #include "harness/core/error.h"
+#include "harness/core/files.h"
 #include "harness/core/paths.h"
 #include "harness/core/profile.h"
 #include "harness/image_io/image_backend.h"
 #include "harness/image_io/image_io.h"
 #include "harness/report/html_report.h"
 #include "harness/report/json_results.h"
+#include "harness/report/shard_merge.h"
 #include "harness/report/console.h"
 #include "harness/report/profile_report.h"
 #include "harness/runner/case_renderer.h"
@@ -45,6 +49,9 @@ struct SuiteOptions {
   suite::LoadOptions load;
   bool profile = false;
   bool isolate = false;  // --isolate (harness/runner/isolated_run.h)
+  std::string ci = "auto";       // check --ci
+  std::string durations;         // --durations FILE
+  std::string write_durations;   // check --write-durations FILE
 };
 
 void add_profile_option(CLI::App& app, bool& profile) {
@@ -71,7 +78,14 @@ void add_suite_options(CLI::App& app, SuiteOptions& o, bool needs_suite = true) 
   add_context_options(app, o.context);
   if (needs_suite) app.add_option("suite", o.suite, "suite.toml, or the folder that holds it")->required();
   app.add_option("--case", o.run.case_glob, "only cases whose names match these globs (comma-separated)");
-  app.add_option("--shard", o.shard, "run share I of N of the cases (deterministic), e.g. 2/4")->check(shard_spec());
+  app.add_option("--shard", o.shard,
+                 "run share I of N of the cases (deterministic), e.g. 2/4; auto: from the CI's parallelism "
+                 "(GOOCH_SHARD=I/N, GitLab CI_NODE_INDEX/CI_NODE_TOTAL, CircleCI CIRCLE_NODE_INDEX/CIRCLE_NODE_TOTAL, "
+                 "Buildkite BUILDKITE_PARALLEL_JOB/BUILDKITE_PARALLEL_JOB_COUNT)")
+      ->check(shard_spec());
+  app.add_option("--durations", o.durations,
+                 "cut the shards by the case times FILE recorded (a results.json, or a --write-durations file): "
+                 "greedy least-loaded, the same on every shard; a FILE that does not exist cuts by count");
   app.add_flag("--explain", o.run.explain, "print each case's render plan");
   add_read_outside_suite_option(app, o.load);
   add_profile_option(app, o.profile);
@@ -85,6 +99,10 @@ void add_suite_options(CLI::App& app, SuiteOptions& o, bool needs_suite = true) 
 
 void apply_shard(const SuiteOptions& o, runner::RunOptions& run) {
   if (o.shard.empty()) return;
+  if (o.shard == "auto") {
+    apply_shard_from_environment(run);
+    return;
+  }
   std::string why;
   const std::optional<Shard> shard = parse_shard(o.shard, &why);
   if (!shard) throw Error(ExitCode::usage, "--shard: " + why);  // the option's validator said so first
@@ -119,6 +137,9 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
     throw Error(ExitCode::usage, "--analytic-sphere: only with --against truth");
   }
   apply_shard(o, run);
+  apply_durations(o.durations, s, run);
+  // Read before anything renders: a bad --ci value is a usage error up front.
+  const report::CiSystem ci = ci_system_from(o.ci);
   if (o.against == "truth") runner::check_truth_caps("--spp", o.spp, runner::run_cases(s, run));
   // bless writes only references and provenance, inside the suite's folder;
   // the others only into their output folder, never the suite's.
@@ -170,8 +191,10 @@ int run_mode(SuiteOptions& o, runner::Mode mode, const char* what) {
   }
   if (o.profile) attach_profile(results);
   if (mode == runner::Mode::check) {
-    runner::write_reports(results, run.out_dir);
+    runner::write_reports(results, run.out_dir, junit_options(ci, run.out_dir));
     std::printf("report: %s\n", (run.out_dir / "index.html").string().c_str());
+    write_durations_file(o.write_durations, results);
+    hand_to_ci(ci, results, run.out_dir, "check");
   }
   if (o.profile) print_profile(results);
   return int(exit_code(results.worst()));
@@ -311,6 +334,9 @@ Run add_check_command(CLI::App& app) {
   add_suite_options(app, *o);
   app.add_option("--out", o->out, "folder for the report and images (default out/check/<suite>)");
   app.add_flag("--write-images", o->run.write_all_images, "write the actual image of passing cases too");
+  add_ci_option(app, o->ci);
+  app.add_option("--write-durations", o->write_durations,
+                 "write the cases' times to FILE, for a later run's --durations");
   app.add_option("--retries", o->run.retries,
                  "render a failing case again up to N times; one that then passes is `flaky` (exit 1, as warn), "
                  "not `fail`")
@@ -443,29 +469,68 @@ Run add_truth_command(CLI::App& app) {
   };
 }
 
+// A shard's report image, copied into the merged report's folder under the
+// same relative path, so that the merged report is one folder (an artifact
+// of its own) and its paths are an unsharded run's. Only a path inside the
+// shard's images/ folder is copied; any other is made relative to the
+// merged folder and left where it is.
+std::string merged_image(const fs::path& shard_dir, const std::string& path, const fs::path& out_dir,
+                         DurableBatch& batch) {
+  const fs::path rel = fs::path(path).lexically_normal();
+  const bool inside = !rel.is_absolute() && !rel.empty() && *rel.begin() == "images" &&
+                      std::none_of(rel.begin(), rel.end(), [](const fs::path& part) { return part == ".."; });
+  if (!inside) return (shard_dir / path).lexically_normal().lexically_relative(out_dir).string();
+  const fs::path from = shard_dir / rel, to = out_dir / rel;
+  if (from.lexically_normal() != to.lexically_normal()) {
+    write_file_atomically(to, read_input_file(from, kMaxImageFileBytes, "report image"), &batch);
+  }
+  return rel.generic_string();
+}
+
 Run add_report_command(CLI::App& app) {
-  CLI::App* merge = app.add_subcommand("merge", "merge the results.json of shards into one report");
+  CLI::App* merge = app.add_subcommand("merge", "merge the results.json of a run's shards into one report");
   app.require_subcommand(1);
-  auto inputs = std::make_shared<std::vector<std::string>>();
-  auto out = std::make_shared<std::string>("out/merged");
-  merge->add_option("results", *inputs, "results.json files of the shards")->required();
-  merge->add_option("--out", *out, "folder for the merged report")->capture_default_str();
-  return [inputs, out]() {
-    std::vector<report::RunResults> parts;
-    const fs::path out_dir = fs::absolute(*out);
-    for (const std::string& f : *inputs) {
-      report::RunResults r = report::read_results(f);
-      // Image paths are relative to each shard's folder; make them relative to the merged one.
-      const fs::path shard_dir = fs::absolute(f).parent_path();
-      for (report::CaseResult& c : r.cases) {
-        for (auto& [role, path] : c.images) path = (shard_dir / path).lexically_relative(out_dir).string();
+  struct MergeArgs {
+    std::vector<std::string> inputs;
+    std::string out = "out/merged";
+    std::string ci = "auto";
+    std::string write_durations;
+    report::MergeOptions options;
+  };
+  auto a = std::make_shared<MergeArgs>();
+  merge->add_option("results", a->inputs, "results.json files of the shards, one each")->required();
+  merge->add_option("--out", a->out, "folder for the merged report")->capture_default_str();
+  merge->add_flag("--allow-mixed-renderers", a->options.allow_mixed_renderers,
+                  "merge shards of different renderer keys, the cases grouped by key (refused otherwise)");
+  add_ci_option(*merge, a->ci);
+  merge->add_option("--write-durations", a->write_durations,
+                    "write the cases' times to FILE, for the next run's --durations");
+  return [a]() {
+    const report::CiSystem ci = ci_system_from(a->ci);
+    std::vector<report::ShardInput> parts;
+    for (const std::string& f : a->inputs) parts.push_back({f, report::read_results(f)});
+    report::RunResults merged = report::merge_shards(parts, a->options);
+    // Image paths are relative to each shard's folder: the images come along.
+    const fs::path out_dir = fs::absolute(a->out).lexically_normal();
+    std::error_code ec;
+    fs::create_directories(out_dir / "images", ec);
+    if (ec) throw Error(ExitCode::output, (out_dir / "images").string() + ": cannot create: " + ec.message());
+    std::map<std::string, fs::path> shard_of_case;
+    for (const report::ShardInput& p : parts) {
+      for (const report::CaseResult& c : p.results.cases) {
+        shard_of_case[c.id()] = fs::absolute(p.source).lexically_normal().parent_path();
       }
-      parts.push_back(std::move(r));
     }
-    const report::RunResults merged = report::merge_results(parts);
-    runner::write_reports(merged, *out);
+    DurableBatch batch;
+    for (report::CaseResult& c : merged.cases) {
+      for (auto& [role, path] : c.images) path = merged_image(shard_of_case.at(c.id()), path, out_dir, batch);
+    }
+    batch.commit();
+    runner::write_reports(merged, a->out, junit_options(ci, a->out));
     std::printf("merged %zu shards, %zu cases: %s\n", parts.size(), merged.cases.size(),
-                (fs::path(*out) / "index.html").string().c_str());
+                (fs::path(a->out) / "index.html").string().c_str());
+    write_durations_file(a->write_durations, merged);
+    hand_to_ci(ci, merged, a->out, "report merge");
     return int(exit_code(merged.worst()));
   };
 }

@@ -1,7 +1,8 @@
 # Reports of a run: the JSON results file, JUnit XML, the HTML report and the
 # console lines. GL-free.
 find_package(pugixml REQUIRED)  # Debian's libpugixml-dev config
-add_library(gooch_report STATIC json_results.cpp junit.cpp html_report.cpp console.cpp profile_report.cpp)
+add_library(gooch_report STATIC json_results.cpp junit.cpp html_report.cpp console.cpp profile_report.cpp
+  shard_merge.cpp durations.cpp ci_report.cpp)
 gooch_target_defaults(gooch_report)
 target_link_libraries(gooch_report PUBLIC gooch_compare gooch_core PUBLIC nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml)
 

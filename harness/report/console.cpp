@@ -53,6 +53,9 @@ std::string case_line(const CaseResult& c) {
   if (!c.message.empty()) line += "  - " + c.message;
   // Only keyed choices are named: every other case used its default reference.
   if (!c.baseline_key.empty() || !c.tolerance_key.empty()) line += "  [baseline " + baseline_text(c) + "]";
+  // Where to look, for every case that did not pass: the suite line that defines it.
+  const bool passed = c.status == Status::pass || c.status == Status::unchanged || c.status == Status::skip;
+  if (!passed && !c.location().empty()) line += "  at " + c.location();
   return line;
 }
 

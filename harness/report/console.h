@@ -12,7 +12,8 @@
 namespace gooch::report {
 
 // "PASS  paper/sphere-gooch  rms 0.0012 max 0.031 @ (10,20) G  12.3 ms",
-// followed by "  - <message>" when the case has one. Labels are padded to 5
+// followed by "  - <message>" when the case has one and, for a case that
+// did not pass, "  at <suite file>:<line>" where it is defined. Labels are padded to 5
 // columns: PASS, WARN, FLAKY, FAIL, MISS (missing reference), ERROR, SKIP (not
 // run by the suite's policy), SAME (unchanged since it last passed).
 std::string case_line(const CaseResult& c);

@@ -84,7 +84,9 @@ json to_json(const CaseResult& c) {
             {"tolerance", to_json(c.tolerance)}, {"parameters", c.parameters},
             {"images", c.images},         {"render_ms", number(c.render_ms)},
             {"compare_ms", number(c.compare_ms)}};
+  if (c.prepare_ms != 0) j["prepare_ms"] = number(c.prepare_ms);
   if (c.metrics) j["metrics"] = to_json(*c.metrics);
+  if (!c.suite_file.empty()) j["location"] = {{"file", c.suite_file}, {"line", c.line}};
   if (!c.baseline.empty()) j["baseline"] = {{"file", c.baseline}, {"renderer_key", c.baseline_key}};
   if (!c.tolerance_key.empty()) j["tolerance_key"] = c.tolerance_key;
   if (!c.adjustments.empty()) j["adjustments"] = c.adjustments;
@@ -96,6 +98,7 @@ json to_json(const CaseResult& c) {
                      {"spec_hash", m->spec_hash},     {"suite_hash", m->suite_hash},
                      {"tool_version", m->tool_version}, {"reduced_samples", m->reduced_samples}};
   }
+  if (!c.renderer_key.empty()) j["renderer_key"] = c.renderer_key;
   return j;
 }
 
@@ -302,10 +305,16 @@ CaseResult case_from(const Reader& r, const std::string& source, int version) {
     c.baseline = b.string("file");
     c.baseline_key = b.string_or("renderer_key", "");
   }
+  if (r.has("location")) {
+    const Reader l = r.object("location");
+    c.suite_file = l.string("file");
+    c.line = l.small_integer("line");
+  }
   c.tolerance_key = r.string_or("tolerance_key", "");
   if (r.has("adjustments")) c.adjustments = r.string_list("adjustments");
   c.render_ms = r.has("render_ms") ? r.number("render_ms") : 0.0;
   c.compare_ms = r.has("compare_ms") ? r.number("compare_ms") : 0.0;
+  c.prepare_ms = r.has("prepare_ms") ? r.number("prepare_ms") : 0.0;
   if (r.has("profile")) c.profile = stages_from(r, "profile", source);
   if (r.has("manifest")) {
     const Reader m = r.object("manifest");
@@ -320,19 +329,8 @@ CaseResult case_from(const Reader& r, const std::string& source, int version) {
     cm.reduced_samples = m.has("reduced_samples") && m.boolean("reduced_samples");
     c.manifest = std::move(cm);
   }
+  c.renderer_key = r.string_or("renderer_key", "");
   return c;
-}
-
-// "a", "a", "b" -> "a+b": shards of one run agree; merging several runs says so.
-std::string joined(const std::vector<RunResults>& shards, std::string RunResults::*field) {
-  std::vector<std::string> seen;
-  for (const RunResults& s : shards) {
-    const std::string& v = s.*field;
-    if (!v.empty() && std::find(seen.begin(), seen.end(), v) == seen.end()) seen.push_back(v);
-  }
-  std::string out;
-  for (const std::string& v : seen) out += (out.empty() ? "" : "+") + v;
-  return out;
 }
 
 }  // namespace
@@ -353,6 +351,10 @@ std::string results_to_json(const RunResults& results) {
                   {"summary", {{"worst", to_string(results.worst())}, {"counts", counts}}},
                   {"cases", cases}};
   json out = j;
+  if (!results.suite_hash.empty()) out["suite_hash"] = results.suite_hash;
+  if (!results.shard_plan.empty()) {
+    out["sharding"] = {{"by", results.shard_by}, {"plan", results.shard_plan}, {"cases", results.shard_cases_total}};
+  }
   if (results.profile) {
     out["profile"] = {{"wall_ms", number(results.profile->wall_ms)}, {"stages", to_json(results.profile->stages)}};
   }
@@ -387,6 +389,13 @@ RunResults results_from_json(const std::string& text, const std::string& source)
   out.renderer_key = top.string_or("renderer_key", "");
   out.started_at = top.string_or("started_at", "");
   out.shard = top.string_or("shard", "1/1");
+  out.suite_hash = top.string_or("suite_hash", "");
+  if (top.has("sharding")) {
+    const Reader sh = top.object("sharding");
+    out.shard_by = sh.string("by");
+    out.shard_plan = sh.string("plan");
+    out.shard_cases_total = sh.small_integer("cases");
+  }
   const json& cases = top.field("cases");
   if (!cases.is_array()) top.fail("cases", "an array", cases);
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -409,28 +418,6 @@ void write_results(const std::string& path, const RunResults& results) {
 
 RunResults read_results(const std::string& path) {
   return results_from_json(read_input_file(path, kMaxResultsFileBytes, "results file"), path);
-}
-
-RunResults merge_results(const std::vector<RunResults>& shards) {
-  RunResults out;
-  out.suite = joined(shards, &RunResults::suite);
-  out.tool_version = joined(shards, &RunResults::tool_version);
-  out.renderer = joined(shards, &RunResults::renderer);
-  out.renderer_key = joined(shards, &RunResults::renderer_key);
-  for (const RunResults& s : shards) {
-    if (!s.started_at.empty() && (out.started_at.empty() || s.started_at < out.started_at)) out.started_at = s.started_at;
-    out.cases.insert(out.cases.end(), s.cases.begin(), s.cases.end());
-  }
-  out.shard = "1/1";
-  std::stable_sort(out.cases.begin(), out.cases.end(), [](const CaseResult& a, const CaseResult& b) {
-    return std::tie(a.suite, a.name) < std::tie(b.suite, b.name);
-  });
-  for (std::size_t i = 1; i < out.cases.size(); ++i) {
-    if (out.cases[i].suite == out.cases[i - 1].suite && out.cases[i].name == out.cases[i - 1].name) {
-      throw Error(ExitCode::input, "merge: case '" + out.cases[i].id() + "' appears in more than one shard");
-    }
-  }
-  return out;
 }
 
 }  // namespace gooch::report

@@ -5,13 +5,17 @@
 // comparison can produce (psnr of identical images is +infinity) are written
 // as the strings "inf", "-inf" and "nan", which JSON numbers cannot hold.
 //
-// Layout: {"format": "gooch-results", "version": 1, "suite", "tool_version",
-// "renderer", "started_at", "shard", "summary": {...} (written for readers,
-// ignored when read), "cases": [{"suite", "name", "status", "message",
-// "tolerance": {...}, "metrics": {...} (absent when none), "parameters",
-// "images", "render_ms", "compare_ms", "manifest": {...} (cases a reviewer
-// may accept, results.h: CaseManifest)}]}. Field names are those of the
-// structs in results.h and image_compare.h.
+// Layout: {"format": "gooch-results", "version": 2, "suite", "tool_version",
+// "renderer", "renderer_key", "started_at", "shard", "suite_hash", "sharding":
+// {"by", "plan", "cases"} (a shard of a run cut in several only),
+// "summary": {...} (written for readers, ignored when read), "cases":
+// [{"suite", "name", "status", "message", "tolerance": {...}, "metrics":
+// {...} (absent when none), "location": {"file", "line"} (its suite file
+// and the line of its [[case]]), "parameters", "images", "render_ms",
+// "compare_ms", "prepare_ms" (absent when 0), "renderer_key" (a merge of
+// mixed renderers only), "manifest": {...} (cases a reviewer may accept,
+// results.h: CaseManifest), ...}]}. Field names are those of the structs in
+// results.h and image_compare.h.
 
 #include <nlohmann/json_fwd.hpp>
 #include <string>
@@ -36,11 +40,5 @@ RunResults results_from_json(const std::string& text, const std::string& source)
 void write_results(const std::string& path, const RunResults& results);  // ExitCode::output on failure
 RunResults read_results(const std::string& path);                         // ExitCode::input on failure
 
-// `gooch report merge`: the cases of all shards, sorted by (suite, name).
-// The same suite/name in two shards is an error (ExitCode::input). Header
-// fields are kept when all shards agree and joined with "+" (in order of
-// first appearance) when they differ; started_at is the earliest; the merged
-// shard is "1/1".
-RunResults merge_results(const std::vector<RunResults>& shards);
 
 }  // namespace gooch::report

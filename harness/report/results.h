@@ -68,6 +68,11 @@ struct CaseManifest {
 
 struct CaseResult {
   std::string suite, name;
+  // Where the case is defined: its suite file (relative to the directory
+  // gooch ran in when it lies inside it, else absolute) and the line of its
+  // [[case]] header; "" and 0 where not known (results of older files).
+  std::string suite_file;
+  int line = 0;
   Status status = Status::pass;
   std::string message;  // why it failed, or the error text
   std::optional<CompareResults> metrics;
@@ -76,6 +81,10 @@ struct CaseResult {
   std::map<std::string, std::string> images;      // role -> path relative to the report dir:
                                                   // "reference", "actual", "diff", "mask", "flip"
   double render_ms = 0, compare_ms = 0;
+  // Before the cases render: the case's mesh (the first case to use one
+  // builds or reads it) and its programs. A shard pays it for its own cases,
+  // so it counts in the recorded durations (durations.h).
+  double prepare_ms = 0;
   // What the case was judged against: the baseline's file name (or the
   // ground truth), the renderer key it is kept for ("" for the default
   // reference; harness/runner/renderer_key.h), and the key of the
@@ -91,8 +100,17 @@ struct CaseResult {
   std::vector<std::string> warnings;
   std::vector<StageTime> profile;  // with --profile: this case's stages
   std::optional<CaseManifest> manifest;  // check: what may be accepted (above)
+  // The renderer key of the shard that ran the case, in a report merged
+  // from shards of different keys (report merge --allow-mixed-renderers);
+  // "" otherwise, where the run's renderer_key is every case's.
+  std::string renderer_key;
 
   std::string id() const { return suite + "/" + name; }
+  // "references/paper/suite.toml:42", or "" where not known.
+  std::string location() const {
+    if (suite_file.empty()) return "";
+    return line > 0 ? suite_file + ":" + std::to_string(line) : suite_file;
+  }
   bool operator==(const CaseResult&) const = default;
 };
 
@@ -115,6 +133,14 @@ struct RunResults {
   std::string suite, tool_version, renderer, started_at;
   std::string renderer_key;   // harness/runner/renderer_key.h
   std::string shard = "1/1";  // "k/n": this file holds shard k of n
+  // What `report merge` checks before it joins shards: the suite file's
+  // hash (XXH3 of its bytes), and for a shard of a run cut in several
+  // (harness/suite/shard_plan.h) how it was cut ("count" or "durations"),
+  // the plan's digest and the number of cases of the whole run. The shard
+  // fields are empty (0) in an unsharded run and in a merged one.
+  std::string suite_hash;
+  std::string shard_by, shard_plan;
+  int shard_cases_total = 0;
   std::vector<CaseResult> cases;
   // With --profile: the run's stages, up to the moment the reports were
   // written (the console's table, printed after them, includes writing them).

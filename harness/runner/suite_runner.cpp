@@ -521,15 +521,21 @@ std::function<report::CaseResult()> finishing_job(const RunShared& run, const su
 // Before anything renders: every case's mesh (cached for the run anyway),
 // so a mesh over the resource caps (models/mesh.h) ends the run, exit 9,
 // before anything is written; any other mesh error is its case's, reported
-// when it renders. Then the folders the mode writes into.
-void prepare_run(const suite::Suite& suite, const std::vector<const suite::CaseSpec*>& cases,
-                 GlCaseRenderer& renderer, const RunOptions& options) {
+// when it renders. Then the folders the mode writes into. Returns the time
+// spent on each case here (its mesh, built or read the first time a case
+// needs it, and its programs), which its render_ms does not hold.
+std::map<const suite::CaseSpec*, double> prepare_run(const suite::Suite& suite,
+                                                     const std::vector<const suite::CaseSpec*>& cases,
+                                                     GlCaseRenderer& renderer, const RunOptions& options) {
+  std::map<const suite::CaseSpec*, double> spent;
   for (const suite::CaseSpec* c : cases) {
+    const auto t0 = std::chrono::steady_clock::now();
     try {
       renderer.mesh(c->model);
     } catch (const Error& e) {
       if (e.code() == ExitCode::unsupported) throw Error(e.code(), "case " + c->name + ": " + e.what());
     }
+    spent[c] += ms_since(t0);
   }
   if (options.mode == Mode::bless) {
     // bless writes references and provenance, and only inside the suite's
@@ -548,8 +554,13 @@ void prepare_run(const suite::Suite& suite, const std::vector<const suite::CaseS
   // (exit 6, naming its file:line), and nothing is rendered half. With
   // --images nothing renders: no program is built (and no GL is needed).
   if (options.images_dir.empty()) {
-    for (const suite::CaseSpec* spec : cases) renderer.prepare(*spec);
+    for (const suite::CaseSpec* spec : cases) {
+      const auto t0 = std::chrono::steady_clock::now();
+      renderer.prepare(*spec);
+      spent[spec] += ms_since(t0);
+    }
   }
+  return spent;
 }
 
 report::RunResults new_run(const suite::Suite& suite, const RunOptions& options, const Provenance& provenance) {
@@ -562,6 +573,13 @@ report::RunResults new_run(const suite::Suite& suite, const RunOptions& options,
   run.renderer_key = provenance.renderer_key;
   run.started_at = utc_timestamp();
   run.shard = std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count);
+  run.suite_hash = file_hash(suite.file);
+  if (options.shard_count > 1) {
+    const suite::ShardPlan plan = run_shard_plan(suite, options);
+    run.shard_by = plan.method;
+    run.shard_plan = plan.digest;
+    run.shard_cases_total = int(plan.shard_of.size());
+  }
   return run;
 }
 
@@ -685,11 +703,25 @@ ResolvedCase resolve_for_renderer(const suite::CaseSpec& original, const std::st
   return c;
 }
 
+// The suite file as reports name it: relative to the directory gooch runs
+// in when it lies inside it (as CI systems want annotation paths, relative
+// to the checkout), otherwise absolute.
+std::string suite_location(const fs::path& suite_file) {
+  std::error_code ec;
+  const fs::path here = fs::current_path(ec);
+  if (ec) return suite_file.string();
+  const fs::path rel = suite_file.lexically_relative(here);
+  if (rel.empty() || *rel.begin() == "..") return suite_file.string();
+  return rel.string();
+}
+
 report::CaseResult new_case_result(const suite::Suite& suite, const ResolvedCase& resolved, const RunOptions& options) {
   const suite::CaseSpec& spec = resolved.spec;
   report::CaseResult result;
   result.suite = suite.name;
   result.name = spec.name;
+  result.suite_file = suite_location(suite.file);
+  result.line = spec.line;
   if (options.mode != Mode::render) {
     result.baseline = options.against_truth ? "ground truth"
                       : options.mode == Mode::bless ? resolved.bless_target.filename().string()
@@ -774,13 +806,24 @@ void retry_failures(const std::vector<const suite::CaseSpec*>& cases, GlCaseRend
 std::vector<const suite::CaseSpec*> run_cases(const suite::Suite& suite, const RunOptions& options) {
   std::vector<const suite::CaseSpec*> cases = suite::require_cases(suite, options.case_glob);
   if (options.shard_count > 1 || options.shard_index != 1) {
-    cases = suite::shard_cases(cases, options.shard_index, options.shard_count);
+    if (options.shard_index < 1 || options.shard_index > options.shard_count) {
+      throw Error(ExitCode::usage, "--shard " + std::to_string(options.shard_index) + "/" +
+                                       std::to_string(options.shard_count) + ": expected I/N with 1 <= I <= N");
+    }
+    const suite::ShardPlan plan = suite::plan_shards(
+        cases, options.shard_count, options.shard_durations ? &*options.shard_durations : nullptr);
+    cases = suite::cases_of_shard(cases, plan, options.shard_index);
   }
   if (!options.only_cases.empty()) {
     const std::set<std::string> only(options.only_cases.begin(), options.only_cases.end());
     std::erase_if(cases, [&](const suite::CaseSpec* c) { return !only.count(c->name); });
   }
   return cases;
+}
+
+suite::ShardPlan run_shard_plan(const suite::Suite& suite, const RunOptions& options) {
+  return suite::plan_shards(suite::require_cases(suite, options.case_glob), options.shard_count,
+                            options.shard_durations ? &*options.shard_durations : nullptr);
 }
 
 report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer, const RunOptions& options,
@@ -823,7 +866,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   }
   // Only what will render is prepared (a user shader this GL cannot compile
   // would end the run before a case is skipped).
-  prepare_run(suite, runnable, renderer, options);
+  const std::map<const suite::CaseSpec*, double> prepare_ms = prepare_run(suite, runnable, renderer, options);
   report::RunResults run = new_run(suite, options, provenance);
   const std::string suite_hash = [&] {
     const profile::Scope timed(profile::Stage::suite_read);  // of the suite; OpenSSL's first use sets it up
@@ -857,6 +900,7 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
       const int case_index = int(index);
       const profile::CaseScope this_case(case_index);
       report::CaseResult result = new_case_result(suite, resolved[index], options);
+      if (const auto it = prepare_ms.find(&spec); it != prepare_ms.end()) result.prepare_ms = it->second;
       if (options.mode == Mode::check && !options.against_truth) {
         result.manifest = accept::case_manifest(suite, *selected[index], resolved[index].running_key,
                                                 !resolved[index].adjustments.empty(), suite_hash);
@@ -912,11 +956,11 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
   return run;
 }
 
-void write_reports(const report::RunResults& results, const fs::path& out_dir) {
+void write_reports(const report::RunResults& results, const fs::path& out_dir, const report::JunitOptions& junit) {
   const profile::Scope timed(profile::Stage::report);
   ensure_dir(out_dir);
   report::write_results((out_dir / "results.json").string(), results);
-  report::write_junit((out_dir / "junit.xml").string(), results);
+  report::write_junit((out_dir / "junit.xml").string(), results, junit);
   report::write_html_report(out_dir.string(), results);
 }
 

@@ -24,12 +24,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 
+#include "harness/report/junit.h"
 #include "harness/report/results.h"
 #include "harness/runner/case_renderer.h"
 #include "harness/suite/case_spec.h"
+#include "harness/suite/shard_plan.h"
 
 namespace gooch::runner {
 
@@ -46,6 +49,9 @@ struct RunOptions {
   Mode mode = Mode::check;
   std::string case_glob;                // comma-separated globs; empty: all
   int shard_index = 1, shard_count = 1;  // --shard I/N
+  // --durations FILE: recorded milliseconds by case name, which cut the
+  // shards by time (harness/suite/shard_plan.h); nullopt: by count.
+  std::optional<std::map<std::string, double>> shard_durations;
   std::filesystem::path out_dir;        // images and reports
   bool bless_all = false;               // bless: rewrite passing cases too
   // bless --for-renderer [KEY]: write each case's baseline for this renderer
@@ -119,8 +125,11 @@ report::RunResults run_suite(const suite::Suite& suite, GlCaseRenderer& renderer
 
 // The cases a run covers: the --case globs, then the shard.
 std::vector<const suite::CaseSpec*> run_cases(const suite::Suite& suite, const RunOptions& options);
+// The plan that cuts the cases the --case globs select into the run's shards.
+suite::ShardPlan run_shard_plan(const suite::Suite& suite, const RunOptions& options);
 
 // Writes results.json, junit.xml and index.html into options.out_dir.
-void write_reports(const report::RunResults& results, const std::filesystem::path& out_dir);
+void write_reports(const report::RunResults& results, const std::filesystem::path& out_dir,
+                   const report::JunitOptions& junit = {});
 
 }  // namespace gooch::runner

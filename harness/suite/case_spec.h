@@ -122,6 +122,10 @@ struct Requirements {
 
 struct CaseSpec {
   std::string name;
+  // The line of the case's [[case]] header in the suite file, for reports
+  // and CI annotations to point at; not a parameter (visit() leaves it out,
+  // so moving a case in its file changes no hash).
+  int line = 0;
   std::string caption;  // for reports and figure sheets
   ModelSpec model;
   TransformSpec transform;

@@ -992,6 +992,7 @@ Suite parse_suite(const std::string& text, const fs::path& file, const LoadOptio
     const toml::table* t = (*list)[i].as_table();
     if (!t) top.fail(&(*list)[i], "case", "expected [[case]] tables");
     CaseSpec c = read_case(defaults, *t, file, suite.dir, i, options);
+    c.line = int(t->source().begin.line);
     const std::string at = position(file, t->get("name")->source()) + ": case '" + c.name + "': ";
     if (!names.insert(c.name).second) throw Error(ExitCode::input, at + "duplicate case name");
     if (const auto [it, fresh] = folded.emplace(folded_stem(c.name), c.name); !fresh) {

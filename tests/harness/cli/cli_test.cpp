@@ -110,6 +110,43 @@ TEST(GlCli, ACaseMatchingNothingIsUsageNamingThePatternAndTheSuite) {
   std::filesystem::remove_all(out);
 }
 
+// --shard auto reads the CI's variables; where they are missing, half set,
+// out of range or disagree, it is the usage error (exit 5) naming them,
+// before anything renders or is written; so is a --ci value it does not know.
+TEST(Cli, ShardAutoWithoutUsableVariablesIsUsageNamingThem) {
+  const std::string paper = std::string(GOOCH_SOURCE_DIR) + "/references/paper";
+  const std::string out = "/tmp/gooch-cli-shard-auto-" + std::to_string(getpid());
+  const std::string clean =
+      "env -u GOOCH_SHARD -u CI_NODE_INDEX -u CI_NODE_TOTAL -u CIRCLE_NODE_INDEX -u CIRCLE_NODE_TOTAL "
+      "-u BUILDKITE_PARALLEL_JOB -u BUILDKITE_PARALLEL_JOB_COUNT ";
+  const std::string command = std::string(GOOCH_BINARY) + " check " + paper + " --shard auto --out " + out;
+  const auto run_env = [&](const std::string& vars) {
+    const std::string err = out + ".err";
+    const int status = std::system((clean + vars + " " + command + " >/dev/null 2>" + err).c_str());
+    Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, "", testing::slurp(err)};
+    std::filesystem::remove(err);
+    return r;
+  };
+  Result r = run_env("");
+  EXPECT_EQ(r.code, int(ExitCode::usage)) << r.err;
+  EXPECT_NE(r.err.find("none of GOOCH_SHARD"), std::string::npos) << r.err;
+  r = run_env("CI_NODE_TOTAL=3");
+  EXPECT_EQ(r.code, int(ExitCode::usage)) << r.err;
+  EXPECT_NE(r.err.find("CI_NODE_INDEX is not set"), std::string::npos) << r.err;
+  r = run_env("CIRCLE_NODE_INDEX=3 CIRCLE_NODE_TOTAL=3");
+  EXPECT_EQ(r.code, int(ExitCode::usage)) << r.err;
+  EXPECT_NE(r.err.find("CIRCLE_NODE_INDEX out of range: CircleCI counts from 0, so expected 0..2"), std::string::npos)
+      << r.err;
+  r = run_env("GOOCH_SHARD=1/2 BUILDKITE_PARALLEL_JOB=1 BUILDKITE_PARALLEL_JOB_COUNT=2");
+  EXPECT_EQ(r.code, int(ExitCode::usage)) << r.err;
+  EXPECT_NE(r.err.find("the environment disagrees"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const Result ci = run_gooch("check " + paper + " --ci travis --out " + out);
+  EXPECT_EQ(ci.code, int(ExitCode::usage)) << ci.err;
+  EXPECT_NE(ci.err.find("--ci"), std::string::npos) << ci.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 // gooch shader-info: the interface of a user's program, as a suite binds it.
 TEST(GlCli, ShaderInfoListsTheActiveInterfaceInTextAndJson) {
   const std::string dir = std::string(GOOCH_SOURCE_DIR_FALLBACK) + "/references/user-shaders/shaders/eye/";

@@ -5,4 +5,7 @@ gooch_add_test_binary(report NO_GL NO_OIIO
     junit_test.cpp
     html_report_test.cpp
     console_test.cpp
+    shard_merge_test.cpp
+    ci_report_test.cpp
+    durations_test.cpp
   LIBS gooch_report pugixml::pugixml)

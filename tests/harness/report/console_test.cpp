@@ -132,5 +132,20 @@ TEST(Console, WhatWasChangedFollowsTheCaseLine) {
       << std::string(buf, n);
 }
 
+// A case that did not pass names the suite line that defines it; one that
+// passed does not.
+TEST(Console, CasesThatDidNotPassNameTheirSuiteLine) {
+  RunResults run = testing::sample_run();
+  CaseResult c = run.cases[2];  // fail, at references/paper/suite.toml:42
+  EXPECT_EQ(case_line(c).substr(case_line(c).size() - 35), "  at references/paper/suite.toml:42") << case_line(c);
+  c.status = Status::warn;
+  EXPECT_NE(case_line(c).find("  at references/paper/suite.toml:42"), std::string::npos);
+  c.status = Status::pass;
+  EXPECT_EQ(case_line(c).find(" at references"), std::string::npos) << case_line(c);
+  c.status = Status::fail;
+  c.suite_file.clear();  // results read from an older file: nothing to name
+  EXPECT_EQ(case_line(c).find(" at "), std::string::npos) << case_line(c);
+}
+
 }  // namespace
 }  // namespace gooch::report

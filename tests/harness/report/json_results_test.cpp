@@ -1,5 +1,5 @@
 // Tests of harness/report/json_results: exact round trips, errors that name
-// the file and field, and the merge of shards.
+// the file and field.
 #include "harness/report/json_results.h"
 
 #include <gtest/gtest.h>
@@ -110,44 +110,6 @@ TEST(JsonResults, WarningsAreAnArrayOfStringsAndOptional) {
   EXPECT_NE(error_of(R"({"cases": [{"suite": "s", "name": "a", "status": "pass", "warnings": [1]}]})")
                 .find("shard2.json: cases[0].warnings[0]: expected a string"),
             std::string::npos);
-}
-
-TEST(JsonResults, MergeSortsCasesAndKeepsAgreeingFields) {
-  RunResults a, b;
-  a.suite = b.suite = "paper";
-  a.renderer = b.renderer = "llvmpipe";
-  a.started_at = "2026-01-02T03:04:05Z";
-  b.started_at = "2026-01-02T03:00:00Z";
-  a.shard = "1/2";
-  b.shard = "2/2";
-  a.cases = {sample_case("zeta", Status::pass), sample_case("alpha", Status::fail)};
-  b.cases = {sample_case("mid", Status::warn)};
-  b.cases[0].suite = "extra";
-  const RunResults m = merge_results({a, b});
-  ASSERT_EQ(m.cases.size(), 3u);
-  EXPECT_EQ(m.cases[0].id(), "extra/mid");
-  EXPECT_EQ(m.cases[1].id(), "paper/alpha");
-  EXPECT_EQ(m.cases[2].id(), "paper/zeta");
-  EXPECT_EQ(m.suite, "paper");
-  EXPECT_EQ(m.renderer, "llvmpipe");
-  EXPECT_EQ(m.started_at, "2026-01-02T03:00:00Z");
-  EXPECT_EQ(m.shard, "1/1");
-  EXPECT_EQ(m.worst(), Status::fail);
-  // Order of the shards does not matter.
-  EXPECT_EQ(merge_results({b, a}).cases, m.cases);
-}
-
-TEST(JsonResults, MergeRejectsDuplicates) {
-  RunResults a, b;
-  a.cases = {sample_case("same", Status::pass)};
-  b.cases = {sample_case("same", Status::fail)};
-  try {
-    merge_results({a, b});
-    FAIL() << "duplicate accepted";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::input);
-    EXPECT_NE(std::string(e.what()).find("paper/same"), std::string::npos) << e.what();
-  }
 }
 
 TEST(JsonResults, WorstAndCounts) {

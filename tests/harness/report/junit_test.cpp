@@ -86,5 +86,53 @@ TEST(Junit, SkipIsSkippedAndFlakyIsAFlakyFailureThatPasses) {
                "samples 4 -> 1");
 }
 
+// Each test case names where it is defined; GitLab's attachments name the
+// actual and diff images from the project's folder, and only when asked.
+TEST(Junit, CasesCarryTheirSuiteLineAndGitlabAttachments) {
+  RunResults run = testing::sample_run();
+  run.cases[2].images["diff"] = "images/torus-diff.png";
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(junit_xml(run).c_str()));
+  const pugi::xml_node failing =
+      doc.child("testsuites").child("testsuite").find_child_by_attribute("testcase", "name", run.cases[2].name.c_str());
+  ASSERT_TRUE(failing);
+  EXPECT_STREQ(failing.attribute("file").value(), "references/paper/suite.toml");
+  EXPECT_EQ(failing.attribute("line").as_int(), 42);
+  EXPECT_EQ(std::string(junit_xml(run)).find("[[ATTACHMENT|"), std::string::npos);
+
+  JunitOptions gitlab;
+  gitlab.gitlab_attachments = true;
+  gitlab.report_dir = "out/check/paper";
+  pugi::xml_document with;
+  ASSERT_TRUE(with.load_string(junit_xml(run, gitlab).c_str()));
+  const pugi::xml_node tc =
+      with.child("testsuites").child("testsuite").find_child_by_attribute("testcase", "name", run.cases[2].name.c_str());
+  EXPECT_EQ(std::string(tc.child("system-out").text().get()),
+            "[[ATTACHMENT|out/check/paper/images/torus-actual.png]]\n[[ATTACHMENT|out/check/paper/images/torus-diff.png]]\n");
+  // A case without images gets none.
+  const pugi::xml_node broken =
+      with.child("testsuites").child("testsuite").find_child_by_attribute("testcase", "name", "broken");
+  EXPECT_FALSE(broken.child("system-out"));
+}
+
+// A merge of shards of different renderer keys: one <testsuite> a key, each
+// naming its key, the counts per key and in all.
+TEST(Junit, MixedRenderersAreOneTestsuiteAKey) {
+  RunResults run = testing::sample_run();
+  run.renderer_key = "llvmpipe-256+softpipe";
+  for (std::size_t i = 0; i < run.cases.size(); ++i) run.cases[i].renderer_key = i < 3 ? "llvmpipe-256" : "softpipe";
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(junit_xml(run).c_str()));
+  std::vector<pugi::xml_node> suites;
+  for (pugi::xml_node s : doc.child("testsuites").children("testsuite")) suites.push_back(s);
+  ASSERT_EQ(suites.size(), 2u);
+  EXPECT_STREQ(suites[0].attribute("name").value(), "paper [llvmpipe-256]");
+  EXPECT_EQ(suites[0].attribute("tests").as_int(), 3);
+  EXPECT_EQ(suites[1].attribute("tests").as_int(), int(run.cases.size()) - 3);
+  EXPECT_STREQ(suites[1].child("properties").find_child_by_attribute("property", "name", "renderer_key").attribute("value").value(),
+               "softpipe");
+  EXPECT_EQ(doc.child("testsuites").attribute("tests").as_int(), int(run.cases.size()));
+}
+
 }  // namespace
 }  // namespace gooch::report

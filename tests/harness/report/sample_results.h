@@ -28,6 +28,7 @@ inline RunResults sample_run() {
   r.renderer_key = "llvmpipe-256-avx2-mesa22.3.6";
   r.started_at = "2026-01-02T03:04:05Z";
   r.shard = "1/1";
+  r.suite_hash = "0123456789abcdef";
 
   CaseResult pass = sample_case("sphere-gooch", Status::pass);
   CompareResults m;
@@ -67,6 +68,8 @@ inline RunResults sample_run() {
   fail.baseline = "torus~20~3Cmetal~3E@llvmpipe-128.png";  // judged by a keyed baseline and tolerance
   fail.baseline_key = "llvmpipe-128";
   fail.tolerance_key = "llvmpipe";
+  fail.suite_file = "references/paper/suite.toml";  // where it is defined
+  fail.line = 42;
   fail.images = {{"reference", "images/torus ref.png"}, {"actual", "images/torus-actual.png"},
                  {"flip", "images/torus-flip.png"}};
 

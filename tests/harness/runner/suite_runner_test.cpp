@@ -16,6 +16,7 @@
 
 #include "harness/image_io/image_io.h"
 #include "harness/report/json_results.h"
+#include "harness/report/shard_merge.h"
 #include "harness/runner/case_hash.h"
 #include "harness/runner/reference_prefetch.h"
 #include "harness/runner/renderer_key.h"
@@ -244,16 +245,61 @@ TEST_F(GlSuiteRunner, AKeyedToleranceJudgesOnlyTheRenderersItMatches) {
   EXPECT_EQ(status_of(r, "cube-gooch"), Status::fail);
 }
 
-TEST_F(GlSuiteRunner, ShardsCoverTheSuiteAndMerge) {
-  const suite::Suite s = write_suite(0.4);
-  run(s, Mode::bless, dir / "bless");
-  const report::RunResults a = run(s, Mode::check, dir / "s1", "", 1, 2);
-  const report::RunResults b = run(s, Mode::check, dir / "s2", "", 2, 2);
-  EXPECT_EQ(a.cases.size() + b.cases.size(), 3u);
-  const report::RunResults merged = report::merge_results(
-      {report::read_results((dir / "s1" / "results.json").string()), report::read_results((dir / "s2" / "results.json").string())});
-  EXPECT_EQ(merged.cases.size(), 3u);
-  EXPECT_EQ(merged.worst(), Status::pass);
+// The results less what differs run to run (the times), as results.json.
+std::string less_times(report::RunResults r) {
+  r.started_at.clear();
+  r.profile.reset();
+  for (report::CaseResult& c : r.cases) {
+    c.render_ms = c.compare_ms = c.prepare_ms = 0;
+    c.profile.clear();
+  }
+  return report::results_to_json(r);
+}
+
+// Shards cut by count and by recorded durations cover the suite once, and
+// their merge is the unsharded run's results less the times, a failing
+// case (and its images) included.
+TEST_F(GlSuiteRunner, MergedShardsEqualTheUnshardedRunLessTimes) {
+  run(write_suite(0.4), Mode::bless, dir / "bless");
+  const suite::Suite s = write_suite(0.9);  // sphere-gooch now fails against its reference
+  const report::RunResults whole = run(s, Mode::check, dir / "whole");
+  ASSERT_EQ(whole.worst(), Status::fail);
+  EXPECT_GT(whole.cases.front().line, 0);
+  EXPECT_EQ(whole.shard_plan, "");
+
+  std::vector<report::ShardInput> by_count;
+  for (int k = 1; k <= 2; ++k) {
+    const fs::path out = dir / ("count" + std::to_string(k));
+    run(s, Mode::check, out, "", k, 2);
+    by_count.push_back({out.string(), report::read_results((out / "results.json").string())});
+  }
+  EXPECT_EQ(by_count[0].results.shard_by, "count");
+  EXPECT_EQ(by_count[0].results.shard_plan, by_count[1].results.shard_plan);
+  EXPECT_EQ(by_count[0].results.cases.size() + by_count[1].results.cases.size(), whole.cases.size());
+  EXPECT_EQ(less_times(report::merge_shards(by_count)), less_times(whole));
+
+  // By the unsharded run's times, in 3 shards: one case each.
+  std::map<std::string, double> recorded;
+  for (const report::CaseResult& c : whole.cases) recorded[c.name] = c.prepare_ms + c.render_ms + c.compare_ms;
+  std::vector<report::ShardInput> by_time;
+  for (int k = 1; k <= 3; ++k) {
+    GlCaseRenderer renderer(*context);
+    RunOptions o;
+    o.out_dir = dir / ("time" + std::to_string(k));
+    o.shard_index = k;
+    o.shard_count = 3;
+    o.shard_durations = recorded;
+    o.console = std::tmpfile();
+    const report::RunResults r = run_suite(s, renderer, o);
+    std::fclose(o.console);
+    EXPECT_EQ(r.cases.size(), 1u);
+    EXPECT_EQ(r.shard_by, "durations");
+    by_time.push_back({"time" + std::to_string(k), r});
+  }
+  EXPECT_NE(by_time[0].results.shard_plan, by_count[0].results.shard_plan);
+  EXPECT_EQ(less_times(report::merge_shards(by_time)), less_times(whole));
+  // A count shard and a time shard are not one run's.
+  EXPECT_THROW(report::merge_shards({by_count[0], by_count[1], by_time[2]}), Error);
 }
 
 TEST_F(GlSuiteRunner, IncrementalSkipsExactlyTheUnchangedCases) {

@@ -15,11 +15,13 @@ namespace {
 TEST(CaseFields, VisitNamesEveryFieldOfEveryCaseStruct) {
   {
     const CaseSpec s;
-    [[maybe_unused]] const auto& [name, caption, model, transform, camera, light, lighting, has_lighting, per_vertex,
-                                  srgb_output, edges, width, height, samples, color_format, background, tolerance,
-                                  truth_tolerance, reference, tolerance_for, unsupported, requires_gl, shader] = s;
+    [[maybe_unused]] const auto& [name, line, caption, model, transform, camera, light, lighting, has_lighting,
+                                  per_vertex, srgb_output, edges, width, height, samples, color_format, background,
+                                  tolerance, truth_tolerance, reference, tolerance_for, unsupported, requires_gl,
+                                  shader] = s;
     // `shader` and `tolerance_for` are visited only where a case has them
-    // (its hash stays as before otherwise).
+    // (its hash stays as before otherwise); `line`, where the case stands in
+    // its file, never (moving a case changes nothing it renders).
     EXPECT_EQ(visited_field_count(s), 19);
     CaseSpec with = s;
     with.shader.emplace();
