@@ -8,7 +8,7 @@ gooch_target_defaults(gooch_test_gl)
 target_link_libraries(gooch_test_gl PUBLIC gooch_gl GTest::gtest)
 
 # Each area that has a CMakeLists.txt is built.
-foreach(area models lighting harness regression portability stress layering reliability install browser sanitizer)
+foreach(area models lighting harness regression portability stress layering reliability install browser sanitizer ci)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
