@@ -175,7 +175,8 @@ std::string github_summary(const RunResults& results, const SummaryOptions& opti
   const std::vector<const CaseResult*> listed = attention_cases(results);
   const std::size_t cell = std::max<std::size_t>(options.max_cell, 16);
   std::string head = "## gooch " + options.command + ": " + markdown_cell(results.suite, cell) + ": " +
-                     std::string(to_string(results.worst())) + "\n\n";
+                     std::string(to_string(results.worst())) +
+                     (results.shard == "1/1" ? "" : " (shard " + markdown_cell(results.shard, cell) + ")") + "\n\n";
   head += "| status | cases |\n|---|---:|\n";
   for (const auto& [status, n] : counts) {
     if (n > 0) head += "| " + std::string(to_string(status)) + " | " + std::to_string(n) + " |\n";

@@ -143,6 +143,7 @@ void case_section(Page& p, const CaseResult& c, int index) {
   p.close("h2");
   if (!c.message.empty()) p.element("p", c.message, {{"class", "message"}});
   if (const std::string b = baseline_text(c); !b.empty()) p.element("p", "baseline: " + b, {{"class", "baseline"}});
+  if (!c.renderer_key.empty()) p.element("p", "renderer key: " + c.renderer_key, {{"class", "baseline"}});
   if (!c.adjustments.empty()) {
     p.open("ul", {{"class", "warnings"}});
     for (const std::string& a : c.adjustments) p.element("li", "changed: " + a);
@@ -371,7 +372,9 @@ std::string html_report(const RunResults& results, const HtmlReportOptions& opti
 
   std::vector<const CaseResult*> order;
   for (const CaseResult& c : results.cases) order.push_back(&c);
+  // Grouped by renderer key where a merge of mixed renderers set one (else all are ""), failures first.
   std::stable_sort(order.begin(), order.end(), [](const CaseResult* a, const CaseResult* b) {
+    if (a->renderer_key != b->renderer_key) return a->renderer_key < b->renderer_key;
     if (a->status != b->status) return int(a->status) > int(b->status);
     return std::tie(a->suite, a->name) < std::tie(b->suite, b->name);
   });

@@ -16,6 +16,7 @@
 #include "models/mesh_import.h"
 #include "tests/reliability/gooch_process.h"
 #include "tests/support/gl_test.h"
+#include "tests/support/slurp.h"
 
 namespace gooch {
 namespace {
@@ -212,6 +213,29 @@ TEST_F(HostileReads, ReportMergeOfBadResultsIsAnInputErrorNamingTheFile) {
     EXPECT_NE(r.err.find((work / c.file).string() + c.says), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(work / "merged"));
+}
+
+// A shard's results.json names the images the merge copies: one that leads
+// out of the shard's images/ folder is never read or copied (its path is
+// made relative to the merged folder, as before), so a results.json cannot
+// make the merge read or write outside the folders it was given.
+TEST_F(HostileReads, ReportMergeCopiesOnlyImagesInsideTheShardsImagesFolder) {
+  fs::create_directories(work / "shard" / "images");
+  std::ofstream(work / "secret.txt") << "not for the report";
+  std::ofstream(work / "shard" / "images" / "a.actual.png") << "bytes of an image";
+  std::ofstream(work / "shard" / "results.json")
+      << R"({"format": "gooch-results", "shard": "1/1", "cases": [{"suite": "s", "name": "a", "status": "fail",
+            "images": {"actual": "images/a.actual.png", "up": "images/../../secret.txt", "abs": ")"
+      << (work / "secret.txt").string() << R"("}}]})";
+  const testing::GoochRun r = gooch({"report", "merge", (work / "shard" / "results.json").string(), "--out",
+                                     (work / "merged").string(), "--ci", "none"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(testing::slurp(work / "merged" / "images" / "a.actual.png"), "bytes of an image");
+  std::size_t files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(work / "merged")) files += e.is_regular_file();
+  EXPECT_EQ(files, 4u);  // the one image, results.json, junit.xml, index.html
+  EXPECT_FALSE(fs::exists(work / "merged" / "secret.txt"));
+  EXPECT_FALSE(fs::exists(work / "secret.txt.png"));
 }
 
 TEST_F(GlHostileReads, AnIncrementalStateThatIsNotARegularFileIsAnInputError) {

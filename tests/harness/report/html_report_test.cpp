@@ -113,6 +113,22 @@ TEST_F(HtmlReport, FailuresFirstAndSummaryCounts) {
   EXPECT_TRUE(doc.select_node("//p[@class='summary']/span[@class='s-error' and text()='1 error']"));
 }
 
+// A merge of shards of different renderers: the cases grouped by key, each
+// naming its key; within a key, failures first.
+TEST_F(HtmlReport, MixedRenderersAreGroupedByKey) {
+  RunResults mixed = run;
+  for (CaseResult& c : mixed.cases) c.renderer_key = c.status == Status::error ? "z-softpipe" : "a-llvmpipe";
+  const std::string html = html_report(mixed, {}, dir.string());
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(html.c_str()));
+  std::vector<std::string> order;
+  for (const pugi::xpath_node& h : doc.select_nodes("//section/h2")) order.push_back(h.node().last_child().value());
+  ASSERT_EQ(order.size(), mixed.cases.size());
+  EXPECT_EQ(order.front(), "paper/missing-one");  // the worst of a-llvmpipe
+  EXPECT_EQ(order.back(), "paper/broken");        // z-softpipe's only case, the worst of all
+  EXPECT_TRUE(doc.select_node("//section[h2[text()='paper/broken']]/p[text()='renderer key: z-softpipe']"));
+}
+
 TEST_F(HtmlReport, WarningsAreListedInTheirCaseAndCountedAtTheTop) {
   const std::string html = html_report(run, {}, dir.string());
   pugi::xml_document doc;
