@@ -419,7 +419,7 @@ TEST_F(GlSuiteRunner, PipelinedRunnerGivesTheSameResultsAsTheSequentialOne) {
     nlohmann::json j = nlohmann::json::parse(slurp(file));
     nlohmann::json cases = nlohmann::json::array();
     for (nlohmann::json c : j.at("cases")) {
-      for (const char* k : {"render_ms", "compare_ms", "profile"}) c.erase(k);
+      for (const char* k : {"render_ms", "compare_ms", "prepare_ms", "profile"}) c.erase(k);
       cases.push_back(c);
     }
     return cases;
