@@ -4,7 +4,8 @@
   load   the reviewer's page of a 1000-case red run, served by `gooch review`,
          in headless Chromium: from navigation to the first case shown (its
          first image drawn in the viewer), ROUNDS page loads interleaved with
-         the page of a 1-case run (the floor on the same machine and load).
+         the page of a 2-case run (the floor on the same machine and load; one case
+         cannot be made red by swapping references).
   bless  accepting 100 failing cases: `gooch bless --from RUN` against
          re-rendering them with `gooch bless`, ROUNDS rounds interleaved, the
          references put back to the failing ones before each.
@@ -77,13 +78,13 @@ def serve(red, suite):
 
 
 def measure_load():
-    """Interleaved with the same page of a 1-case run (the browser's own floor
+    """Interleaved with the same page of a 2-case run (the browser's own floor
     on this machine, at this load)."""
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.support.ui import WebDriverWait
     _, suite, red, _ = red_run("load", 1000, 32, 1)
-    _, one_suite, one_red, _ = red_run("one", 1, 32, 1)
+    _, one_suite, one_red, _ = red_run("one", 2, 32, 1)
     size = os.path.getsize(os.path.join(red, "index.html"))
     print(f"1000-case report: index.html {size / 1e6:.1f} MB, load average {uptime()}")
     servers = [serve(red, suite), serve(one_red, one_suite)]
@@ -92,10 +93,10 @@ def measure_load():
         options.add_argument(a)
     driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
     driver.set_page_load_timeout(300)
-    times = {"1000 cases": [], "1 case": []}
+    times = {"1000 cases": [], "2 cases": []}
     try:
         for i in range(ROUNDS):
-            for label, (_, url) in (("1000 cases", servers[0]), ("1 case", servers[1])):
+            for label, (_, url) in (("1000 cases", servers[0]), ("2 cases", servers[1])):
                 driver.get("about:blank")
                 driver.get(url)
                 WebDriverWait(driver, 300).until(lambda d: d.execute_script("return window.goochFirstCaseShownMs"))
