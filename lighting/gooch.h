@@ -40,7 +40,7 @@ inline constexpr CoolWarmPreset kCoolWarmDefault{
     "mcreynolds-blythe", 0.4, 0.4, 0.2, 0.6,
     "McReynolds and Blythe, SIGGRAPH 99 course notes \"Advanced Graphics Programming Techniques Using OpenGL\", "
     "Gooch shading section"};
-// Qt3D's QGoochMaterial defaults, gooch's defaults before issue 16.
+// Qt3D's QGoochMaterial defaults (alpha 0.25, beta 0.5), kept as a named preset.
 inline constexpr CoolWarmPreset kCoolWarmQt3d{"qt3d", 0.4, 0.4, 0.25, 0.5, "Qt3D QGoochMaterial defaults"};
 
 // Every named preset, the default first.

@@ -1,5 +1,5 @@
 #pragma once
-// A user's own GLSL program (issue 12): the composed stage files
+// A user's own GLSL program: the composed stage files
 // (harness/scene/user_shader.h) compiled and linked as written, with the
 // user's attribute names bound to the mesh's positions and normals and the
 // user's colour output bound to the target; what the program declares

@@ -1,5 +1,5 @@
 #pragma once
-// A user's own GLSL, run unmodified (issue 12): the files as written, their
+// A user's own GLSL, run unmodified: the files as written, their
 // include directives resolved here, and what a suite case says about them
 // (attribute names, the colour output, uniform bindings). GL-free: the suite
 // reader composes the sources when it reads the suite, so a missing file or

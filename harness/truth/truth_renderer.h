@@ -1,5 +1,5 @@
 #pragma once
-// The ground truth for any case (issue 6): an independent CPU renderer, in
+// The ground truth for any case: an independent CPU renderer, in
 // double precision, of what the GL passes draw. It shades with the CPU twins
 // of the lighting models (SIG98 section 4, eqs. 1-3; lighting/*.h) and draws
 // the ITI section 3 edge lines (creases, silhouettes, boundaries) analytically,
