@@ -111,6 +111,7 @@ foreach(refusal
     "no-corpus;few;seed corpus .*/no-such-corpus is not a folder;${fake}|-|${CMAKE_CURRENT_SOURCE_DIR}/corpus/no-such-corpus"
     "empty-corpus;few;seed corpus .*/empty-corpus is empty;${fake}|-|${CMAKE_CURRENT_BINARY_DIR}/empty-corpus"
     "fuzzer-exit-status;exit-1;libFuzzer exited 1;${fake}|-|${seeds}"
+    "oom-exit-without-an-oom;exit-71-no-oom;libFuzzer exited 71;${fake}|-|${seeds}"
     "too-few-inputs;few;only 3 inputs ran, fewer than the 1000 this smoke must run;${fake}|-|${seeds}"
     "no-inputs-reported;silent;libFuzzer reported no executed inputs;${fake}|-|${seeds}"
     "crash;crash;crash found;${fake}|-|${seeds}"

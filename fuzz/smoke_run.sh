@@ -56,6 +56,7 @@ trap 'rm -f "$log"' EXIT
 # shellcheck disable=SC2086 # the seed folders are separate arguments
 "$fuzzer" "$scratch" $seeds "$@" -artifact_prefix="$artifacts/" >"$log" 2>&1
 status=$?
+raw_status=$status
 cat "$log"
 
 crashes=$(grep -o 'oom/timeout/crash: [0-9]*/[0-9]*/[0-9]*' "$log" | tail -1 | cut -d/ -f5)
@@ -71,6 +72,18 @@ if grep -E 'ERROR: (AddressSanitizer|UndefinedBehaviorSanitizer|LeakSanitizer)|r
   echo "fuzz smoke: crash found (exit $status); inputs in $artifacts:"
   ls -t "$artifacts" | head -5
   fail "crash"
+fi
+# In fork mode libFuzzer exits with the exit code of its last failed job, even
+# when that job was an ignored OOM (71, -ignore_ooms) or timeout (70,
+# -ignore_timeouts): those two codes pass only when its counts show such a job
+# and no crash. Any other non-zero exit fails.
+counts=$(grep -o 'oom/timeout/crash: [0-9]*/[0-9]*/[0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+ooms=$(echo "$counts" | cut -d/ -f1)
+timeouts=$(echo "$counts" | cut -d/ -f2)
+if [ "$status" -eq 71 ] && [ "${ooms:-0}" -gt 0 ]; then
+  status=0
+elif [ "$status" -eq 70 ] && [ "${timeouts:-0}" -gt 0 ]; then
+  status=0
 fi
 [ "$status" -eq 0 ] || fail "libFuzzer exited $status"
 # Executed inputs: the largest "#N" of libFuzzer's status lines (fork mode
@@ -99,5 +112,5 @@ if [ "$suppressions" != "-" ]; then
   echo "fuzz smoke: leak pass over $kept kept inputs and the seeds: no leak outside the suppressed third-party ones"
   sed -n '/Suppressions used:/,$p' "$log"
 fi
-echo "fuzz smoke: $inputs inputs ran, no crash (libFuzzer exit $status; OOMs and timeouts are tolerated)"
+echo "fuzz smoke: $inputs inputs ran, no crash (libFuzzer exit $raw_status; OOMs and timeouts are tolerated)"
 exit 0
