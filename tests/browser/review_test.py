@@ -42,6 +42,7 @@ try:
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.common.exceptions import StaleElementReferenceException
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.ui import WebDriverWait
 except ImportError as e:
@@ -310,8 +311,18 @@ def main():
         driver.find_element(By.ID, "undo").click()
         wait.until(lambda d: not os.path.exists(keyed))
         check(snapshot(suite) == before, "Undo put the suite back as it was")
-        chip("missing-reference").click()
-        driver.find_element(By.ID, "accept-all").click()
+        # Undo's answer re-renders the chips after the file is gone: click
+        # the element as it is once the page has settled.
+        def click_settled(find):
+            def attempt(_):
+                try:
+                    find().click()
+                    return True
+                except StaleElementReferenceException:
+                    return False
+            wait.until(attempt)
+        click_settled(lambda: chip("missing-reference"))
+        click_settled(lambda: driver.find_element(By.ID, "accept-all"))
         torus = os.path.join(suite, f"torus@{key}.png")
         wait.until(lambda d: os.path.exists(torus))
         check(not os.path.exists(keyed), "Accept all shown accepted only the shown case")
